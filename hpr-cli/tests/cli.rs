@@ -25,6 +25,8 @@ fn models_json_names_the_built_in_models() {
         .collect();
     for (kind, name) in [
         ("atmosphere", "ussa1976"),
+        ("atmosphere", "profile"),
+        ("gravity", "constant"),
         ("gravity", "ellipsoidal"),
         ("gravity", "vertical"),
         ("gravity", "vertical_taylor"),
@@ -32,6 +34,7 @@ fn models_json_names_the_built_in_models() {
         ("wind", "power_law"),
         ("wind", "log_law"),
         ("wind", "layers"),
+        ("wind", "profile"),
         ("motor", "thrust_curve"),
     ] {
         assert!(names.contains(&(kind.to_owned(), name.to_owned())), "no {kind} `{name}` in {names:?}");

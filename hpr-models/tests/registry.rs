@@ -18,6 +18,8 @@ use serde_json::Value;
 /// Every model hpr ships, by kind and name.
 const EXPECTED: &[(ModelKind, &str)] = &[
     (ModelKind::Atmosphere, "ussa1976"),
+    (ModelKind::Atmosphere, "profile"),
+    (ModelKind::Gravity, "constant"),
     (ModelKind::Gravity, "ellipsoidal"),
     (ModelKind::Gravity, "vertical"),
     (ModelKind::Gravity, "vertical_taylor"),
@@ -25,6 +27,7 @@ const EXPECTED: &[(ModelKind, &str)] = &[
     (ModelKind::Wind, "power_law"),
     (ModelKind::Wind, "log_law"),
     (ModelKind::Wind, "layers"),
+    (ModelKind::Wind, "profile"),
     (ModelKind::Drag, "table"),
     (ModelKind::Drag, "constant"),
     (ModelKind::Recovery, "canopy"),

@@ -7,16 +7,19 @@
 //! - [`PowerLawWind`] (`power_law`): speed growing as a power of the height above ground.
 //! - [`LogLawWind`] (`log_law`): the neutral surface layer's logarithmic profile.
 //! - [`LayersWind`] (`layers`): a table of heights with speed and direction, interpolated.
+//! - [`ProfileWind`] (`profile`): a weather profile's east and north components at levels.
 
 mod constant;
 mod layers;
 mod log_law;
 mod power_law;
+mod profile;
 
 pub use constant::{ConstantWind, ConstantWindConfig};
 pub use layers::{HeightReference, LayersWind, LayersWindConfig, WindLayer};
 pub use log_law::{LogLawWind, LogLawWindConfig};
 pub use power_law::{PowerLawWind, PowerLawWindConfig};
+pub use profile::{ProfileWind, ProfileWindConfig, ProfileWindLevel};
 
 use hpr_api::{require_finite, HprError, Result, Vector3, WindContext};
 

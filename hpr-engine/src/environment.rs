@@ -18,6 +18,7 @@ use std::fmt;
 use std::sync::Arc;
 
 use hpr_api::{build_model, require_finite, AnyModel, Atmosphere, Gravity, HprError, ModelKind, Result, Site, Wind};
+use serde::{Deserialize, Serialize};
 use serde_json::json;
 
 /// The three gravity models a flight can choose by name (`physics.md` §2).
@@ -157,6 +158,55 @@ impl Environment {
     /// The wind in words (`5 m/s from 270°`, `calm`).
     pub fn wind_description(&self) -> &str {
         &self.wind_description
+    }
+}
+
+/// The environment as JSON: the site, each model by its registry name with its parameters, and
+/// the words that name the gravity and the wind.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct EnvironmentJson {
+    site: Site,
+    atmosphere: Arc<dyn Atmosphere>,
+    wind: Arc<dyn Wind>,
+    gravity: Arc<dyn Gravity>,
+    gravity_name: String,
+    wind_description: String,
+}
+
+impl Environment {
+    /// The environment as JSON text, every model with its parameters (a model that can't be
+    /// written, such as a Python function's adapter, is refused with why).
+    pub fn to_json(&self) -> Result<String> {
+        let json = EnvironmentJson {
+            site: self.site,
+            atmosphere: Arc::clone(&self.atmosphere),
+            wind: Arc::clone(&self.wind),
+            gravity: Arc::clone(&self.gravity),
+            gravity_name: self.gravity_name.clone(),
+            wind_description: self.wind_description.clone(),
+        };
+        serde_json::to_string(&json)
+            .map_err(|error| HprError::Model(format!("an environment would not serialize: {error}")))
+    }
+
+    /// The environment [`Environment::to_json`] wrote, its models rebuilt from the registry.
+    pub fn from_json(text: &str) -> Result<Self> {
+        hpr_models::link();
+        let json: EnvironmentJson = serde_json::from_str(text).map_err(|error| HprError::Parse {
+            file: "<environment json>".into(),
+            line: error.line(),
+            message: error.to_string(),
+        })?;
+        let site = checked_site(json.site.latitude_deg, json.site.longitude_deg, json.site.elevation_m)?;
+        Ok(Self {
+            site,
+            atmosphere: json.atmosphere,
+            wind: json.wind,
+            gravity: json.gravity,
+            gravity_name: json.gravity_name,
+            wind_description: json.wind_description,
+        })
     }
 }
 

@@ -16,7 +16,7 @@
 //! of a shape alone (a two-fin set) by any flight.
 
 use hpr_api::{AtmosphereContext, Result};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::aero::nose_pressure::NosePressure;
 use crate::airframe::{AeroQuery, Airframe, LiftingSurface};
@@ -39,7 +39,7 @@ pub const POD_MASS_SUFFIX: &str = " (pod)";
 pub const MARGIN_DROP_THRESHOLD_CAL: f64 = 0.1;
 
 /// Whether an issue is in the drag or in the stability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum IssueKind {
     /// The zero-lift drag C_D0.
@@ -354,7 +354,7 @@ pub const KNOWN_ISSUES: [KnownIssue; 9] = [
 ];
 
 /// A known issue a flight meets.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IssueWarning {
     /// The issue's number.
     pub issue: u32,
@@ -363,8 +363,10 @@ pub struct IssueWarning {
     /// The book entry that explains it.
     pub url: String,
     /// The flight's highest Mach number.
+    #[serde(deserialize_with = "crate::flight::json_read::f64_or_nan")]
     pub max_mach: f64,
     /// When it was reached, s.
+    #[serde(deserialize_with = "crate::flight::json_read::f64_or_nan")]
     pub time_s: f64,
     /// The parts whose shape meets it.
     pub parts: Vec<String>,

@@ -338,6 +338,43 @@ fn the_whole_record_is_json_with_every_column() {
     assert!(json["hpr_version"].is_string());
 }
 
+/// `Flight::from_json` gives back the flight `to_json` wrote, every number to the bit (a NaN,
+/// written as null, back as NaN); so does `Environment::from_json`, and the environment read
+/// back flies the same flight.
+#[test]
+fn a_flight_and_its_environment_read_back_from_their_json_are_the_same_to_the_bit() {
+    let body = TestBody::finned().with_parachute(0.3, Trigger::Apogee, 1.0);
+    let site = Environment::new(32.99, -106.97, 1400.0).unwrap().with_constant_wind(4.0, 250.0).unwrap();
+    let options = || FlightOptions { inclination_deg: 84.0, heading_deg: 45.0, ..FlightOptions::default() };
+    let flight = Flight::new(&body, &site, 2.0, options()).unwrap();
+    let text = flight.to_json().unwrap();
+    let read = Flight::from_json(&text).unwrap();
+    assert_eq!(read.to_json().unwrap(), text);
+    let bits = |f: &Flight| -> Vec<u64> { f.recording().rows().iter().flat_map(|r| r.0.map(f64::to_bits)).collect() };
+    let nan = f64::NAN.to_bits();
+    let same = bits(&flight).iter().zip(bits(&read)).all(|(a, b)| *a == b || (f64::from_bits(*a).is_nan() && b == nan));
+    assert!(same && bits(&flight).len() == bits(&read).len());
+    assert_eq!(read.events().len(), flight.events().len());
+    assert_eq!(read.summary().apogee_m.to_bits(), flight.summary().apogee_m.to_bits());
+
+    let site_read = Environment::from_json(&site.to_json().unwrap()).unwrap();
+    assert_eq!(site_read.wind_description(), site.wind_description());
+    assert_eq!(site_read.gravity_name(), "ellipsoidal");
+    let again = Flight::new(&body, &site_read, 2.0, options()).unwrap();
+    assert_eq!(again.to_json().unwrap(), text);
+}
+
+#[test]
+fn a_flight_json_that_is_not_one_is_refused_saying_why() {
+    let error = Flight::from_json("{\"hpr_version\": \"0.1.0\"}").unwrap_err().to_string();
+    assert!(error.contains("missing field"), "{error}");
+    let body = TestBody::finned();
+    let flight = Flight::new(&body, &world(0.0, 30.0, 0.0), 2.0, options(90.0, 0.0)).unwrap();
+    let text = flight.to_json().unwrap().replacen("\"time_s\"", "\"time_h\"", 1);
+    let error = Flight::from_json(&text).unwrap_err().to_string();
+    assert!(error.contains("missing field `time_s`"), "{error}");
+}
+
 #[test]
 fn the_recording_interval_does_not_change_the_flight() {
     let body = TestBody::finned().with_parachute(0.3, Trigger::Apogee, 1.0);

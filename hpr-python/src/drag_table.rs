@@ -7,8 +7,10 @@ use hpr_api::{Drag, HprError};
 use hpr_models::drag::{read_drag_curve_csv, DragTable};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 
 use crate::errors::IntoPyResult;
+use crate::pickling::{read_state, reduce_to, state_json};
 
 /// The rocket's zero-lift drag coefficient C_D0 against Mach number, as RocketPy's
 /// ``power_off_drag`` and ``power_on_drag`` give it. Rows are interpolated linearly and held at
@@ -123,6 +125,17 @@ impl PyDragTable {
     #[getter]
     fn power_on(&self) -> Option<Vec<(f64, f64)>> {
         self.table.power_on().map(|curve| curve.rows().into_iter().map(|[mach, cd]| (mach, cd)).collect())
+    }
+
+    /// Pickles (and `copy.deepcopy`) through the table's JSON.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        reduce_to(slf.get_type().as_any(), "_from_pickle", (state_json("a drag table", slf.get().table.as_ref())?,))
+    }
+
+    /// The table `__reduce__` pickled.
+    #[staticmethod]
+    fn _from_pickle(state: &str) -> PyResult<Self> {
+        Ok(Self { table: Arc::new(read_state::<DragTable>("a drag table", state)?) })
     }
 
     fn __repr__(&self) -> String {

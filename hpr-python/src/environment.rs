@@ -5,10 +5,11 @@ use std::sync::Arc;
 use hpr_api::{build_model, AnyModel, AtmosphereContext, HprError, ModelKind, Wind};
 use hpr_engine::environment::Environment;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple};
 
 use crate::callables::{Failure, PyWind};
 use crate::errors::{hpr_error, IntoPyResult};
+use crate::pickling::reduce_to;
 
 /// The launch site: where it is, the air (the US Standard Atmosphere 1976), the wind and the
 /// gravity model.
@@ -163,6 +164,39 @@ impl PyEnvironment {
         dict.set_item("speed_of_sound_m_s", air.speed_of_sound_m_s)?;
         dict.set_item("viscosity_pa_s", air.viscosity_pa_s)?;
         Ok(dict)
+    }
+
+    /// Pickles (and `copy.deepcopy`) through the environment's JSON, every model with its
+    /// parameters; a wind function is pickled beside it, as Python pickles a function (by its
+    /// name: a function defined at a module's top level).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let environment = slf.get();
+        let py = slf.py();
+        let (saved, function) = match &environment.wind_function {
+            // The adapter has no JSON: the function goes beside a calm environment.
+            Some(function) => (environment.inner.clone().with_constant_wind(0.0, 0.0).py()?, function.clone_ref(py)),
+            None => (environment.inner.clone(), py.None()),
+        };
+        reduce_to(slf.get_type().as_any(), "_from_pickle", (saved.to_json().py()?, function))
+    }
+
+    /// The environment `__reduce__` pickled, with its wind function (None for none).
+    #[staticmethod]
+    #[pyo3(signature = (state, wind=None))]
+    fn _from_pickle(state: &str, wind: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let inner = Environment::from_json(state).py()?;
+        match wind {
+            Some(function) => {
+                let failure = Failure::default();
+                let adapter: Arc<dyn Wind> = Arc::new(PyWind::new(function, failure.clone())?);
+                Ok(Self {
+                    inner: inner.with_wind_model(adapter),
+                    wind_failure: Some(failure),
+                    wind_function: Some(Arc::new(function.clone().unbind())),
+                })
+            }
+            None => Ok(Self { inner, wind_failure: None, wind_function: None }),
+        }
     }
 
     fn __repr__(&self) -> String {

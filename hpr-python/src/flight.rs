@@ -7,7 +7,7 @@ use hpr_api::HprError;
 use hpr_engine::flight::{Flight, FlightOptions, JetDamping, MomentReference, RailExit, COLUMNS};
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple};
 
 use crate::arrays::read_only_array;
 use crate::callables::{Failure, PyDrag};
@@ -15,6 +15,7 @@ use crate::drag_table::PyDragTable;
 use crate::environment::PyEnvironment;
 use crate::errors::{hpr_error, IntoPyResult};
 use crate::json_value::serialized_to_python;
+use crate::pickling::reduce_to;
 use crate::rocket::PyRocket;
 
 /// A flight: the rocket flown from a rail at the environment's site, as soon as it is made,
@@ -214,6 +215,25 @@ impl PyFlight {
     /// recording, with the hpr version that flew it.
     fn to_json(&self) -> PyResult<String> {
         self.inner.to_json().py()
+    }
+
+    /// A flight read back from ``to_json()``'s text, every number as it was (a value that is
+    /// not finite, written as null, comes back as NaN).
+    ///
+    /// Args:
+    ///     text: the JSON text ``to_json()`` wrote.
+    ///
+    /// Raises:
+    ///     HprError: text that is not a flight's record, saying what is missing or wrong.
+    #[staticmethod]
+    #[pyo3(signature = (text))]
+    fn from_json(text: &str) -> PyResult<Self> {
+        Ok(Self { inner: Flight::from_json(text).py()? })
+    }
+
+    /// Pickles (and `copy.deepcopy`) through the flight's JSON record.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        reduce_to(slf.get_type().as_any(), "from_json", (slf.get().inner.to_json().py()?,))
     }
 
     fn __repr__(&self) -> String {

@@ -15,6 +15,7 @@ mod json_value;
 mod materials;
 mod monte_carlo;
 mod motor;
+mod pickling;
 mod registry;
 mod rocket;
 

@@ -6,9 +6,20 @@ use std::sync::Arc;
 use hpr_api::{require_non_negative, HprError};
 use hpr_models::motor::ThrustCurveMotor;
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+use serde::{Deserialize, Serialize};
 
 use crate::arrays::{read_only_array, ArrayPair};
 use crate::errors::IntoPyResult;
+use crate::pickling::{read_state, reduce_to, state_json};
+
+/// What a pickled motor holds: its thrust curve and masses, its delay and its catalogue name.
+#[derive(Serialize, Deserialize)]
+struct MotorState {
+    model: ThrustCurveMotor,
+    delay_s: Option<f64>,
+    catalog_name: Option<String>,
+}
 
 /// A rocket motor: its thrust curve and masses, and the ejection delay it is flown with.
 ///
@@ -213,6 +224,26 @@ impl PyMotor {
         let time_s = read_only_array(py, points.iter().map(|point| point[0]).collect())?;
         let thrust_n = read_only_array(py, points.iter().map(|point| point[1]).collect())?;
         Ok((time_s, thrust_n))
+    }
+
+    /// Pickles (and `copy.deepcopy`) through the motor's JSON.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let motor = slf.get();
+        let state = MotorState {
+            model: (*motor.model).clone(),
+            delay_s: motor.delay_s,
+            catalog_name: motor.catalog_name.clone(),
+        };
+        reduce_to(slf.get_type().as_any(), "_from_pickle", (state_json("a motor", &state)?,))
+    }
+
+    /// The motor `__reduce__` pickled.
+    #[staticmethod]
+    fn _from_pickle(state: &str) -> PyResult<Self> {
+        let state: MotorState = read_state("a motor", state)?;
+        let mut motor = Self::new(state.model, state.delay_s)?;
+        motor.catalog_name = state.catalog_name;
+        Ok(motor)
     }
 
     fn __repr__(&self) -> String {

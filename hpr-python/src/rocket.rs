@@ -14,10 +14,21 @@ use hpr_engine::rocket::{
 use hpr_formats::from_file::{rocket_from_file, FromFileOptions};
 use hpr_models::drag::{ConstantDrag, DragTable};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple};
+use serde::{Deserialize, Serialize};
 
 use crate::errors::IntoPyResult;
 use crate::motor::PyMotor;
+use crate::pickling::{read_state, reduce_to, state_json};
+
+/// What a pickled rocket holds: its design's JSON, the drag its design file set, and the motor
+/// configuration the file was read in.
+#[derive(Serialize, Deserialize)]
+struct RocketState {
+    design_json: String,
+    file_drag: Option<Arc<dyn Drag>>,
+    configuration: Option<String>,
+}
 
 /// A rocket, described part by part from the nose back: the nose, then tubes and transitions;
 /// fins, a motor tube and masses go on or in the tube before them. Each part names its
@@ -538,8 +549,36 @@ impl PyRocket {
         self.inner.notes().to_vec()
     }
 
+    /// Pickles (and `copy.deepcopy`) through the design's JSON, so the rocket rebuilt flies
+    /// the same flight to the bit.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let rocket = slf.borrow();
+        let state = RocketState {
+            design_json: rocket.inner.design_json().py()?,
+            file_drag: rocket.file_drag.clone(),
+            configuration: rocket.configuration.clone(),
+        };
+        reduce_to(slf.get_type().as_any(), "_from_pickle", (state_json("a rocket", &state)?,))
+    }
+
+    /// The rocket `__reduce__` pickled.
+    #[staticmethod]
+    fn _from_pickle(state: &str) -> PyResult<Self> {
+        let state: RocketState = read_state("a rocket", state)?;
+        let inner = Rocket::from_json(&state.design_json).py()?;
+        Ok(Self { inner, file_drag: state.file_drag, configuration: state.configuration })
+    }
+
     fn __repr__(&self) -> String {
-        format!("Rocket({:?}, {} parts)", self.inner.name(), self.inner.components().len())
+        let motors: Vec<&str> = self.inner.motors().iter().map(|mounted| mounted.motor.designation()).collect();
+        format!(
+            "Rocket({:?}, {} parts, {:.3} m long, {:.4} m across, motor {})",
+            self.inner.name(),
+            self.inner.components().len(),
+            self.inner.body_length_m(),
+            self.inner.diameter_m(),
+            if motors.is_empty() { "none".to_owned() } else { motors.join(" + ") }
+        )
     }
 }
 

@@ -1,12 +1,14 @@
 //! What happens in a flight, when, and the root finding that places it inside a step.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
+
+use super::json_read::f64_or_nan;
 
 use super::integrator::Step;
 use super::recording::Sample;
 
 /// The kinds of event, in the spec's words.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EventKind {
     /// Thrust first exceeds the weight's component along the rail.
@@ -41,13 +43,14 @@ impl EventKind {
 }
 
 /// One event: its kind, the part it is about, its time and the flight's state then.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Event {
     /// What happened.
     pub kind: EventKind,
     /// The parachute (trigger, deployment) or motor it is about, counted from 0.
     pub index: Option<usize>,
     /// When, s since ignition.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub time_s: f64,
     /// The flight's state then: a row of the recording.
     pub sample: Sample,

@@ -1,90 +1,124 @@
 //! What a flight tells: the summary of its metrics, its landing and its envelope flags, all
 //! measured on the recording and the events (see the book's Flight metrics).
 
-use serde::Serialize;
+use std::borrow::Cow;
+
+use serde::{Deserialize, Serialize};
+
+use super::json_read::f64_or_nan;
 
 use super::events::{Event, EventKind};
 use super::recording::{column_at, Recording, Sample};
 
 /// Where and how the rocket came down.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Landing {
     /// When the centre of mass reached the pad's height, s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub time_s: f64,
     /// Geodetic latitude there, degrees north.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub latitude_deg: f64,
     /// Longitude there, degrees east.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub longitude_deg: f64,
     /// East of the pad, m.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub east_m: f64,
     /// North of the pad, m.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub north_m: f64,
     /// Horizontal distance from the pad, m.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub distance_m: f64,
     /// Speed over the ground at the ground hit, m/s (descent and drift together).
+    #[serde(deserialize_with = "f64_or_nan")]
     pub ground_hit_speed_m_s: f64,
     /// Vertical speed down at the ground hit, m/s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub descent_rate_m_s: f64,
     /// Which separated body landed (`None`: the rocket did not come apart).
     pub body: Option<String>,
 }
 
 /// Every metric of a flight.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     /// Highest height of the centre of mass above the pad, m.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub apogee_m: f64,
     /// When it was reached, s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub apogee_time_s: f64,
     /// Apogee above sea level, m.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub apogee_altitude_m: f64,
     /// Apogee east of the pad, m.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub apogee_east_m: f64,
     /// Apogee north of the pad, m.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub apogee_north_m: f64,
     /// Highest speed over the ground, m/s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub max_speed_m_s: f64,
     /// When, s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub max_speed_time_s: f64,
     /// Highest Mach number.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub max_mach: f64,
     /// Largest acceleration over the ground (gravity included), m/s².
+    #[serde(deserialize_with = "f64_or_nan")]
     pub max_acceleration_m_s2: f64,
     /// Largest acceleration while a motor burns, m/s².
+    #[serde(deserialize_with = "f64_or_nan")]
     pub max_acceleration_power_on_m_s2: f64,
     /// Largest dynamic pressure, Pa.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub max_dynamic_pressure_pa: f64,
     /// When the rail guide cleared the rail, s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub rail_exit_time_s: f64,
     /// Speed then, m/s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub rail_exit_speed_m_s: f64,
     /// When the last motor burnt out, s (NaN if the flight ended first).
+    #[serde(deserialize_with = "f64_or_nan")]
     pub burnout_time_s: f64,
     /// Height above the pad at burnout, m.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub burnout_height_m: f64,
     /// Speed at burnout, m/s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub burnout_speed_m_s: f64,
     /// Static margin as the rocket leaves the rail, calibres.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub static_margin_off_rail_cal: f64,
     /// Least static margin while a motor burns, calibres.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub min_static_margin_under_power_cal: f64,
     /// From ignition to the ground hit, s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub flight_time_s: f64,
     /// The landing.
     pub landing: Landing,
 }
 
 /// A place where the flight went past what hpr's models are trusted for, or was unstable.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EnvelopeFlag {
     /// `beyond_validated_range`, `unstable_under_power` or `unstable_without_margin`.
-    pub flag: &'static str,
+    pub flag: Cow<'static, str>,
     /// The value that raised it: a Mach number, an angle of attack (rad), a margin (calibres)
     /// or a pitching-moment slope (per rad).
+    #[serde(deserialize_with = "f64_or_nan")]
     pub value: f64,
     /// When it was at its worst, s.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub time_s: f64,
     /// The height above the pad then, m.
+    #[serde(deserialize_with = "f64_or_nan")]
     pub height_above_ground_m: f64,
     /// What it means.
     pub message: String,
@@ -244,7 +278,7 @@ pub fn envelope_flags(
         if mach > mach_limit {
             let (time_s, height) = at(row);
             flags.push(EnvelopeFlag {
-                flag: "beyond_validated_range",
+                flag: Cow::Borrowed("beyond_validated_range"),
                 value: mach,
                 time_s,
                 height_above_ground_m: height,
@@ -262,7 +296,7 @@ pub fn envelope_flags(
         if alpha > alpha_limit_rad {
             let (time_s, height) = at(row);
             flags.push(EnvelopeFlag {
-                flag: "beyond_validated_range",
+                flag: Cow::Borrowed("beyond_validated_range"),
                 value: alpha,
                 time_s,
                 height_above_ground_m: height,
@@ -287,7 +321,7 @@ pub fn envelope_flags(
         let negative = value(row, STATIC_MARGIN_CAL);
         let (time_s, height) = at(row);
         flags.push(EnvelopeFlag {
-            flag: "unstable_under_power",
+            flag: Cow::Borrowed("unstable_under_power"),
             value: negative,
             time_s,
             height_above_ground_m: height,

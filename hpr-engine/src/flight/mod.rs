@@ -22,15 +22,17 @@ mod dynamics;
 mod events;
 mod geodesy;
 pub mod integrator;
+pub(crate) mod json_read;
 mod metrics;
 mod recording;
 mod run;
 mod state;
 
+use std::borrow::Cow;
 use std::sync::Arc;
 
 use hpr_api::{Drag, HprError, Result, Site};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 pub use dynamics::{JetDamping, MomentReference};
 pub use events::{Event, EventKind};
@@ -103,10 +105,10 @@ impl Default for FlightOptions {
 }
 
 /// A flown flight: its recording, events, metrics and flags.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Flight {
-    /// hpr's version, as every file it writes records.
-    hpr_version: &'static str,
+    /// hpr's version, as every file it writes records (a flight read back keeps its writer's).
+    hpr_version: Cow<'static, str>,
     site: Site,
     rail_length_m: f64,
     inclination_deg: f64,
@@ -180,7 +182,7 @@ impl Flight {
             &outcome.events,
         )?;
         Ok(Self {
-            hpr_version: env!("CARGO_PKG_VERSION"),
+            hpr_version: Cow::Borrowed(env!("CARGO_PKG_VERSION")),
             site: environment.site(),
             rail_length_m,
             inclination_deg: options.inclination_deg,

@@ -684,7 +684,7 @@ impl Run<'_> {
         );
         if let Some((slope, time_s, height)) = self.margin_less {
             envelope_flags.push(EnvelopeFlag {
-                flag: "unstable_without_margin",
+                flag: std::borrow::Cow::Borrowed("unstable_without_margin"),
                 value: slope,
                 time_s,
                 height_above_ground_m: height,

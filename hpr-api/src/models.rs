@@ -63,6 +63,15 @@ pub struct AtmosphereContext {
 pub trait Atmosphere: Debug + Send + Sync {
     /// The air at the context's height.
     fn air(&self, context: &AtmosphereContext) -> Result<AirState>;
+
+    /// True when a flight may ask the model at three heights 40 m apart and interpolate between
+    /// them (a quadratic in height) instead of asking it at every height it passes. That is fair
+    /// only for air that varies smoothly, as e^(−h/H) with H near 8 km, where the interpolation
+    /// is off by about (20 m/H)³/6 ≈ 3e-9 of itself; a model with a step or a kink inside tens of
+    /// metres would be blurred across it. False by default: a model is asked exactly as written.
+    fn may_be_interpolated(&self) -> bool {
+        false
+    }
 }
 
 /// What a [`Wind`] is asked.
@@ -99,6 +108,15 @@ pub trait Gravity: Debug + Send + Sync {
     /// Gravity's acceleration in the launch east-north-up frame, m/s² (pointing down, so its
     /// up component is negative).
     fn acceleration_enu_m_s2(&self, context: &GravityContext) -> Result<Vector3>;
+
+    /// True when a flight may use the model's value and gradient at a point (four questions)
+    /// for every position within 100 m of it, instead of asking at every position. That is fair
+    /// only for a field as smooth as the Earth's, whose second derivative of about 3g/R² leaves
+    /// the linear patch off by under 1e-8 m/s² over 100 m. False by default: a model is asked
+    /// exactly as written.
+    fn may_be_linearised(&self) -> bool {
+        false
+    }
 }
 
 /// What a [`Drag`] is asked.
@@ -214,6 +232,13 @@ pub trait Motor: Debug + Send + Sync {
     /// by default (a smooth thrust).
     fn breakpoints_s(&self) -> Vec<f64> {
         Vec::new()
+    }
+
+    /// True when the motor's mass and inertia change smoothly over milliseconds (with the mass
+    /// flow, over tenths of a second), so a flight may reuse a rate of change of the inertia it
+    /// worked out for the next 5 ms. False by default: the rate is worked out at every question.
+    fn inertia_rate_may_be_reused(&self) -> bool {
+        false
     }
 
     /// The motor as a Monte Carlo flight draws it: `impulse_scale` multiplies its total impulse

@@ -35,6 +35,7 @@ fn models_json_names_the_built_in_models() {
         ("wind", "log_law"),
         ("wind", "layers"),
         ("wind", "profile"),
+        ("drag", "build_up"),
         ("motor", "thrust_curve"),
     ] {
         assert!(names.contains(&(kind.to_owned(), name.to_owned())), "no {kind} `{name}` in {names:?}");

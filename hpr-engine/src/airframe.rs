@@ -8,7 +8,7 @@
 use std::fmt::Debug;
 use std::sync::Arc;
 
-use hpr_api::{AirState, Recovery, Result};
+use hpr_api::{AirState, Drag, Recovery, Result};
 use serde::{Deserialize, Serialize};
 
 /// Mass, centre of mass and inertia at one time.
@@ -54,12 +54,10 @@ pub struct LiftingSurface {
     pub cp_m: f64,
 }
 
-/// The whole rocket's coefficients (on the reference area and diameter) at one condition,
-/// besides the lifting surfaces.
+/// The whole rocket's roll coefficients (on the reference area and diameter) at one condition;
+/// its zero-lift drag is a [`Drag`] model of its own ([`Airframe::own_drag`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AeroCoefficients {
-    /// hpr's own zero-lift drag coefficient C_D0.
-    pub cd0: f64,
     /// Roll-forcing moment coefficient from fin cant, C_l (already times the cant angle).
     pub roll_forcing: f64,
     /// Roll-damping moment coefficient per unit of ω₃·d/(2v), C_lp (negative: it opposes roll).
@@ -116,8 +114,10 @@ pub struct Parachute {
 
 /// The flight's whole view of a rocket.
 ///
-/// Implementations must be cheap to ask: the integrator asks several times a step. Methods may
-/// be added with a default body so no implementation breaks.
+/// Implementations must be cheap to ask: the integrator asks several times a step. The mass
+/// properties and the thrust are functions of the time alone, and no longer change after
+/// [`Airframe::burnout_time_s`] (a flight asks them once for a time, and once after burnout).
+/// Methods may be added with a default body so no implementation breaks.
 pub trait Airframe: Debug + Send + Sync {
     /// The reference diameter, m; the reference area is the circle of that diameter.
     fn reference_diameter_m(&self) -> f64;
@@ -135,8 +135,11 @@ pub trait Airframe: Debug + Send + Sync {
     /// `None` when it has no delay (or there is no such motor).
     fn ejection_time_s(&self, motor: usize) -> Option<f64>;
     /// The lifting surfaces at a Mach number, written into `surfaces` (cleared first), and the
-    /// whole rocket's coefficients at the query's condition.
+    /// whole rocket's roll coefficients at the query's condition.
     fn aerodynamics(&self, query: &AeroQuery, surfaces: &mut Vec<LiftingSurface>) -> Result<AeroCoefficients>;
+    /// The rocket's own zero-lift drag, the model a flight asks when it is given none: for a
+    /// [`crate::rocket::Rocket`], hpr's build-up of its parts (the `build_up` drag model).
+    fn own_drag(&self) -> Arc<dyn Drag>;
     /// The axial-force coefficient at an angle of attack, from a zero-lift C_D0 (the rocket's own,
     /// a drag table's or a user's), as OpenRocket scales drag with angle of attack.
     fn axial_drag_coefficient(&self, cd0: f64, alpha_rad: f64) -> f64;
@@ -152,15 +155,11 @@ pub trait Airframe: Debug + Send + Sync {
     fn thrust_breakpoints_s(&self) -> Vec<f64> {
         Vec::new()
     }
-    /// [`Airframe::aerodynamics`] when the flight flies a drag model of its own: the `cd0` it
-    /// returns is not used, so an implementation may leave it out (zero) and save the work. The
-    /// same as `aerodynamics` by default.
-    fn aerodynamics_without_cd0(
-        &self,
-        query: &AeroQuery,
-        surfaces: &mut Vec<LiftingSurface>,
-    ) -> Result<AeroCoefficients> {
-        self.aerodynamics(query, surfaces)
+    /// True when the flight may reuse a rate of change of the inertia for 5 ms
+    /// ([`hpr_api::Motor::inertia_rate_may_be_reused`] of every motor). False by default: the
+    /// rate is worked out at every question.
+    fn inertia_rate_may_be_reused(&self) -> bool {
+        false
     }
     /// The lifting surfaces alone at the query's condition (the static margin needs nothing
     /// else). By default through [`Airframe::aerodynamics`].

@@ -393,3 +393,53 @@ fn the_recording_interval_does_not_change_the_flight() {
     assert!(relative(gridded.landing().time_s, stepped.landing().time_s) < 1e-12);
     assert!(relative(gridded.landing().east_m, stepped.landing().east_m) < 1e-12);
 }
+
+/// Sea-level air below `step_m` above sea level and air of half its density above: a user's
+/// model with a step, which no smooth patch could follow.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+struct SteppedAir {
+    step_m: f64,
+}
+
+impl SteppedAir {
+    const BELOW_KG_M3: f64 = 1.2;
+    const ABOVE_KG_M3: f64 = 0.6;
+}
+
+#[typetag::serde(name = "test_stepped_air")]
+impl hpr_api::Atmosphere for SteppedAir {
+    fn air(&self, context: &hpr_api::AtmosphereContext) -> hpr_api::Result<hpr_api::AirState> {
+        let density_kg_m3 = if context.height_m < self.step_m { Self::BELOW_KG_M3 } else { Self::ABOVE_KG_M3 };
+        Ok(hpr_api::AirState { density_kg_m3, ..hpr_api::AirState::sea_level_standard() })
+    }
+}
+
+#[test]
+fn a_users_atmosphere_with_a_step_in_density_is_seen_where_the_step_is() {
+    let step_m = 100.0;
+    let environment = Environment::from_models(
+        Site { latitude_deg: 30.0, longitude_deg: 0.0, elevation_m: 0.0 },
+        Arc::new(SteppedAir { step_m }),
+        Arc::new(flight_support::SteadyWind { east_m_s: 0.0, north_m_s: 0.0 }),
+        Arc::new(UniformGravity { g_m_s2: G_M_S2 }),
+    )
+    .unwrap();
+    let body = TestBody::finned().with_parachute(0.3, Trigger::Apogee, 1.0);
+    for interval_s in [None, Some(0.01)] {
+        let flight = Flight::new(&body, &environment, 2.0, FlightOptions { interval_s, ..options(85.0, 0.0) }).unwrap();
+        assert!(flight.apogee_m() > 3.0 * step_m, "the flight climbs well past the step: {}", flight.apogee_m());
+        let altitude_m = flight.column("altitude_m").unwrap();
+        let density_kg_m3 = flight.column("air_density_kg_m3").unwrap();
+        let mut near_the_step = 0;
+        for (altitude_m, density_kg_m3) in altitude_m.iter().zip(&density_kg_m3) {
+            // Every row sees the air the model gives at its own height, to the bit.
+            let expected = if *altitude_m < step_m { SteppedAir::BELOW_KG_M3 } else { SteppedAir::ABOVE_KG_M3 };
+            assert_eq!(*density_kg_m3, expected, "at {altitude_m} m ({interval_s:?})");
+            if (altitude_m - step_m).abs() < 20.0 {
+                near_the_step += 1;
+            }
+        }
+        // Rows within the 20 m a quadratic patch of the air would have spanned across the step.
+        assert!(near_the_step >= 4, "{near_the_step} rows within 20 m of the step ({interval_s:?})");
+    }
+}

@@ -72,7 +72,15 @@ fn the_flight_sees_the_same_rocket() {
     let cn: f64 = surfaces.iter().map(|s| s.cn_alpha_per_rad).sum();
     assert!((cn - margin.cn_alpha_per_rad).abs() < 1e-12);
     // Under thrust the base loses the motor's area, so C_D0 is below the coasting value.
-    assert!(coefficients.cd0 < rocket.cd0(0.3, false).unwrap());
+    let own_drag = rocket.own_drag();
+    let context = hpr_api::DragContext {
+        mach: query.mach,
+        thrusting: query.thrusting,
+        airspeed_m_s: query.airspeed_m_s,
+        air: query.air,
+        time_s: query.time_s,
+    };
+    assert!(own_drag.cd0(&context).unwrap() < rocket.cd0(0.3, false).unwrap());
     assert_eq!(coefficients.roll_forcing, 0.0);
     assert!(coefficients.roll_damping < 0.0);
     assert!(

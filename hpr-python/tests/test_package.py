@@ -42,6 +42,7 @@ def test_the_registry_holds_the_built_in_models():
         ("gravity", "vertical_taylor"),
         ("drag", "table"),
         ("drag", "constant"),
+        ("drag", "build_up"),
         ("recovery", "canopy"),
         ("recovery", "drag_area"),
         ("motor", "thrust_curve"),

@@ -1,36 +1,36 @@
 //! The right-hand side of the equations of motion in each phase of a flight, and the derived
-//! quantities the recording keeps.
+//! quantities the recording keeps. The equations and their sources are the book's Physics
+//! reference (`docs/src/physics-reference.md`); each phase is a function of its own.
 //!
-//! - **Rail** (`physics.md` §3.5): the body slides along the rail's axis, attitude and body
-//!   rates frozen; s̈ = (T − D)/m + g·û (never below zero, so the rocket does not slide back),
-//!   with D the axial drag at zero angle of attack in the free stream (RocketPy's `udot_rail1`).
-//! - **Free flight** (`physics.md` §3.2–3.3): the 6-DOF rigid body of varying mass. Thrust
-//!   along b₃; axial drag −q A C_A(C_D0, α); each lifting surface's normal force
+//! - **Rail** ([`Dynamics::rail_acceleration`]): the body slides along the rail's axis, attitude
+//!   and body rates frozen; s̈ = (T − D)/m + g·û, never below zero, so the rocket does not slide
+//!   back, with D the axial drag at zero angle of attack in the free stream.
+//! - **Free flight** ([`Dynamics::free_flight_acceleration`]): the 6-DOF rigid body of varying
+//!   mass. Thrust along b₃; axial drag −q A C_A(C_D0, α); each lifting surface's normal force
 //!   N = q_i A C_Nα,i α_i from the flow it sees at its own centre of pressure (v + ω × r_i, so
-//!   rotation damps itself, Barrowman's pitch damping in RocketPy's form); roll forcing and
-//!   damping; jet damping M = −ṁ[(r_e²/4 + l²)(ω₁, ω₂) , (r_e²/2) ω₃] (RocketPy's v0 equations
-//!   of motion); gravity from the environment's model (through a first-order patch good to
-//!   1e-9 g, see `Dynamics::gravity`; the air likewise through a quadratic patch,
-//!   `Dynamics::air`); the Coriolis acceleration −2Ω × v of the
-//!   Earth-fixed launch frame (`physics.md` §2.3). Euler's equations with the axisymmetric
-//!   inertia about the centre of mass, with the İω term of a body whose inertia changes
-//!   (`physics.md` §3.3; İ by a central difference of the mass properties over ±0.1 ms while
-//!   a motor burns, each value kept for 5 ms). How strong the jet damping is can be set ([`JetDamping`]): RocketPy's v1
-//!   equations use a quarter of the lever term.
-//!   Valid while the aerodynamics are (subsonic to low supersonic Barrowman; α below ~10°).
-//! - **Descent under canopy** (`physics.md` §6.2–6.3): a point mass with the attitude frozen,
-//!   drag −½ρ(Σ C_D S)|v − w|(v − w) of every open canopy; added air mass is left out, so the
-//!   canopy opens faster than RocketPy's; the steady descent rate is the same.
+//!   rotation damps itself); roll forcing and damping; jet damping
+//!   M = −ṁ[(r_e²/4 + l²)(ω₁, ω₂), (r_e²/2) ω₃]; gravity from the environment's model; the
+//!   Coriolis acceleration −2Ω × v of the Earth-fixed launch frame. Euler's equations with the
+//!   axisymmetric inertia about the centre of mass, with the İω term of a body whose inertia
+//!   changes (İ by a central difference of the mass properties). How strong the jet damping is
+//!   can be set ([`JetDamping`]). Valid while the aerodynamics are (subsonic to low supersonic
+//!   Barrowman; α below ~10°).
+//! - **Descent under canopy** ([`Dynamics::descent_acceleration`]): a point mass with the
+//!   attitude frozen, drag −½ρ(Σ C_D S)|v − w|(v − w) of every open canopy; added air mass is
+//!   left out, so the canopy opens faster than RocketPy's; the steady descent rate is the same.
+//!
+//! The zero-lift drag is always one [`Drag`] model: the one the flight is given, or the
+//! airframe's own. What the equations keep of the models' answers between evaluations is in one
+//! [`ModelCache`], which approximates only the models that allow it.
 
 use nalgebra::Matrix3;
 
 use super::integrator::StateVector;
+use super::model_cache::ModelCache;
 use super::state::{self, POSITION, QUATERNION, RATES, VELOCITY};
 use crate::airframe::{AeroQuery, Airframe, LiftingSurface, MassProperties};
 use crate::environment::Environment;
-use hpr_api::{
-    AirState, AtmosphereContext, Drag, DragContext, GravityContext, RecoveryContext, Result, Vector3, WindContext,
-};
+use hpr_api::{AirState, Drag, DragContext, RecoveryContext, Result, Vector3, WindContext};
 
 /// Earth's rotation rate, rad/s (WGS 84, NIMA TR8350.2 §3).
 const EARTH_RATE_RAD_S: f64 = 7.292115e-5;
@@ -71,38 +71,34 @@ pub fn angle_of_attack_rad(y: &StateVector, evaluation: &Evaluation) -> f64 {
     body_angle_of_attack_rad(&(k.transpose() * evaluation.relative_enu_m_s), evaluation.airspeed_m_s)
 }
 
-/// Half the height an air patch spans, m.
-const AIR_PATCH_HALF_WIDTH_M: f64 = 20.0;
-
-/// The air at three heights, a patch's centre and ± its half-width.
-#[derive(Debug, Clone, Copy)]
-struct AirPatch {
-    centre_m: f64,
-    states: [AirState; 3],
+/// The attitude and the flow over the body at one state, for the free-flight equations.
+struct BodyFlow {
+    attitude: [f64; 4],
+    body_to_launch: Matrix3<f64>,
+    /// The velocity through the air in body axes, m/s.
+    relative_body: Vector3,
 }
 
-/// How far from its origin a gravity patch is used, m.
-const GRAVITY_PATCH_RADIUS_M: f64 = 100.0;
-/// The finite-difference step of a gravity patch's gradient, m.
-const GRAVITY_GRADIENT_STEP_M: f64 = 50.0;
-
-/// Gravity near a point: its value there and its gradient.
-#[derive(Debug, Clone, Copy)]
-struct GravityPatch {
-    origin: Vector3,
-    value: Vector3,
-    gradient: Matrix3<f64>,
+/// Holds the attitude and the body rates: their derivatives are zero (on the rail, under canopy).
+fn hold_attitude(dy: &mut StateVector) {
+    for i in 0..4 {
+        dy[QUATERNION + i] = 0.0;
+    }
+    for i in 0..3 {
+        dy[RATES + i] = 0.0;
+    }
 }
 
 /// How strong the jet damping's lever term is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum JetDamping {
-    /// The derivation's ṁ(r_e²/4 + l²) (RocketPy's v0 equations of motion, `physics.md` §3.3).
+    /// The derivation's ṁ(r_e²/4 + l²) (RocketPy's v0 equations of motion; the book's Physics
+    /// reference, "Jet damping").
     #[default]
     Full,
-    /// RocketPy's v1 equations: the nozzle gyration tensor r_e²/4 + l²/4 (`physics.md` §3.4
-    /// observation 3), a quarter of the lever term. For comparisons with RocketPy.
+    /// RocketPy's v1 equations: the nozzle gyration tensor r_e²/4 + l²/4, a quarter of the
+    /// lever term. For comparisons with RocketPy.
     RocketPy,
     /// None at all.
     Off,
@@ -181,8 +177,9 @@ pub struct Evaluation {
 pub struct Dynamics<'a> {
     airframe: &'a dyn Airframe,
     environment: &'a Environment,
-    drag: Option<&'a dyn Drag>,
-    /// (override diameter / reference diameter)² for a drag model measured on another area.
+    /// The zero-lift drag flown: the one the flight is given, or the airframe's own.
+    drag: &'a dyn Drag,
+    /// (the drag model's diameter / reference diameter)² for a model measured on another area.
     drag_area_ratio: f64,
     reference_area_m2: f64,
     reference_diameter_m: f64,
@@ -194,15 +191,9 @@ pub struct Dynamics<'a> {
     jet_damping: JetDamping,
     moment_reference: MomentReference,
     dry_cg_m: f64,
-    burnout_s: f64,
-    after_burnout: Option<MassProperties>,
-    /// The mass properties and thrust at the last time they were asked under power: a step's
-    /// last two stages are at the same time, and both are functions of time alone.
-    burning_at: Option<(f64, MassProperties, f64)>,
+    /// What the models answered that the next evaluations may use.
+    cache: ModelCache,
     last: Option<(f64, StateVector, Evaluation)>,
-    gravity_patch: Option<GravityPatch>,
-    air_patch: Option<AirPatch>,
-    inertia_rate_cache: Option<(f64, Vector3)>,
     /// The equations in force.
     pub phase: Phase,
     /// Open canopies: (parachute index, time fully open).
@@ -214,15 +205,14 @@ impl<'a> Dynamics<'a> {
     pub fn new(
         airframe: &'a dyn Airframe,
         environment: &'a Environment,
-        drag: Option<&'a dyn Drag>,
+        drag: &'a dyn Drag,
         rail_axis_enu: Vector3,
         coriolis: bool,
         jet_damping: JetDamping,
         moment_reference: MomentReference,
     ) -> Self {
         let reference_diameter_m = airframe.reference_diameter_m();
-        let drag_area_ratio =
-            drag.and_then(|d| d.reference_diameter_m()).map(|d| (d / reference_diameter_m).powi(2)).unwrap_or(1.0);
+        let drag_area_ratio = drag.reference_diameter_m().map(|d| (d / reference_diameter_m).powi(2)).unwrap_or(1.0);
         let latitude_rad = environment.site().latitude_deg.to_radians();
         let (nozzle_m, nozzle_radius_m) = airframe.nozzle();
         Self {
@@ -244,13 +234,8 @@ impl<'a> Dynamics<'a> {
             jet_damping,
             moment_reference,
             dry_cg_m: airframe.dry_cg_m(),
-            burnout_s: airframe.burnout_time_s(),
-            after_burnout: None,
-            burning_at: None,
+            cache: ModelCache::new(airframe, environment.atmosphere().as_ref(), environment.gravity().as_ref()),
             last: None,
-            gravity_patch: None,
-            air_patch: None,
-            inertia_rate_cache: None,
             phase: Phase::Rail,
             open_canopies: Vec::with_capacity(airframe.parachutes().len()),
         }
@@ -260,7 +245,7 @@ impl<'a> Dynamics<'a> {
     fn air_and_wind(&mut self, time_s: f64, height_above_pad_m: f64) -> Result<(AirState, Vector3)> {
         let elevation_m = self.environment.site().elevation_m;
         let height_m = elevation_m + height_above_pad_m;
-        let air = self.air(height_m)?;
+        let air = self.cache.air(self.environment.atmosphere().as_ref(), height_m)?;
         let wind = self.environment.wind().velocity_enu_m_s(&WindContext {
             time_s,
             height_m,
@@ -269,29 +254,16 @@ impl<'a> Dynamics<'a> {
         Ok((air, wind))
     }
 
-    /// The zero-lift drag coefficient: the override's, rescaled to the reference area, or the
-    /// airframe's own.
-    fn cd0(
-        &self,
-        own_cd0: f64,
-        mach: f64,
-        thrusting: bool,
-        airspeed_m_s: f64,
-        air: AirState,
-        time_s: f64,
-    ) -> Result<f64> {
-        match self.drag {
-            Some(model) => {
-                let cd0 = model.cd0(&DragContext { mach, thrusting, airspeed_m_s, air, time_s })?;
-                if !(cd0.is_finite() && cd0 >= 0.0) {
-                    return Err(hpr_api::HprError::Model(format!(
-                        "a drag coefficient must be a finite number, zero or more, got {cd0} at Mach {mach:.3}"
-                    )));
-                }
-                Ok(cd0 * self.drag_area_ratio)
-            }
-            None => Ok(own_cd0),
+    /// The zero-lift drag coefficient of the drag flown, rescaled to the reference area.
+    fn cd0(&self, query: &AeroQuery) -> Result<f64> {
+        let AeroQuery { mach, airspeed_m_s, air, thrusting, time_s, .. } = *query;
+        let cd0 = self.drag.cd0(&DragContext { mach, thrusting, airspeed_m_s, air, time_s })?;
+        if !(cd0.is_finite() && cd0 >= 0.0) {
+            return Err(hpr_api::HprError::Model(format!(
+                "a drag coefficient must be a finite number, zero or more, got {cd0} at Mach {mach:.3}"
+            )));
         }
+        Ok(cd0 * self.drag_area_ratio)
     }
 
     /// Writes the derivative of `y` at `time_s` into `dy` and returns what it found on the way.
@@ -306,16 +278,14 @@ impl<'a> Dynamics<'a> {
     }
 
     /// [`Dynamics::evaluate`] for the stepper's stages, which want the derivative alone: what
-    /// was found is not handed back (a copy of it per stage, a tenth of the stage's own work on
-    /// the canopy), and is kept for [`Dynamics::last_evaluation_at`] only when `keep` is true
-    /// (a stage at the step's end, the one whose evaluation the row there can use; the kept
-    /// evaluation is then always the latest of those).
+    /// was found is not handed back, and is kept for [`Dynamics::last_evaluation_at`] only when
+    /// `keep` is true (a stage at the step's end, whose evaluation the row there can use).
     pub fn derivative(&mut self, time_s: f64, y: &StateVector, dy: &mut StateVector, keep: bool) -> Result<()> {
-        let (mass, thrust_if_burning) = self.mass_and_thrust(time_s)?;
+        let (mass, thrust_if_burning) = self.cache.mass_and_thrust(self.airframe, time_s)?;
         let position = state::position(y);
         let velocity = state::velocity(y);
         let (air, wind) = self.air_and_wind(time_s, position.z)?;
-        let gravity = self.gravity(position)?;
+        let gravity = self.cache.gravity(self.environment.gravity().as_ref(), self.environment.site(), position)?;
         let coriolis = -2.0 * self.earth_rate_enu_rad_s.cross(&velocity);
         let relative_enu = velocity - wind;
         let airspeed = relative_enu.norm();
@@ -345,87 +315,37 @@ impl<'a> Dynamics<'a> {
 
         let acceleration = match self.phase {
             Phase::Descent => {
-                let mut drag_area_m2 = 0.0;
-                for &(index, open_time_s) in &self.open_canopies {
-                    let parachute = &self.airframe.parachutes()[index];
-                    drag_area_m2 += parachute.drag.drag_area_m2(&RecoveryContext {
-                        time_since_deployment_s: time_s - open_time_s,
-                        mach,
-                        air,
-                    })?;
-                }
-                let drag = -0.5 * air.density_kg_m3 * drag_area_m2 * airspeed * relative_enu;
-                evaluation.axial_coefficient = drag_area_m2 / self.reference_area_m2;
-                for i in 0..4 {
-                    dy[QUATERNION + i] = 0.0;
-                }
-                for i in 0..3 {
-                    dy[RATES + i] = 0.0;
-                }
-                drag / mass.mass_kg + gravity + coriolis
+                hold_attitude(dy);
+                self.descent_acceleration(time_s, &mut evaluation)? + gravity + coriolis
             }
             Phase::Rail | Phase::Free => {
-                let e = state::quaternion(y);
-                let k = state::body_to_launch(&e);
-                let relative_body = k.transpose() * relative_enu;
+                let attitude = state::quaternion(y);
+                let body_to_launch = state::body_to_launch(&attitude);
+                let relative_body = body_to_launch.transpose() * relative_enu;
                 let alpha = body_angle_of_attack_rad(&relative_body, airspeed);
                 evaluation.alpha_rad = alpha;
-                let thrusting = mass.mass_flow_kg_s > 0.0;
                 let thrust = match thrust_if_burning {
                     Some(thrust) => thrust,
                     None => self.airframe.thrust_n(time_s)?,
                 };
                 evaluation.thrust_n = thrust;
-                let query = AeroQuery { mach, airspeed_m_s: airspeed, air, alpha_rad: alpha, thrusting, time_s };
-                let coefficients = if self.drag.is_some() {
-                    self.airframe.aerodynamics_without_cd0(&query, &mut self.surfaces)?
-                } else {
-                    self.airframe.aerodynamics(&query, &mut self.surfaces)?
+                let query = AeroQuery {
+                    mach,
+                    airspeed_m_s: airspeed,
+                    air,
+                    alpha_rad: alpha,
+                    thrusting: mass.mass_flow_kg_s > 0.0,
+                    time_s,
                 };
-                let cd0 = self.cd0(coefficients.cd0, mach, thrusting, airspeed, air, time_s)?;
                 if self.phase == Phase::Rail {
-                    let axial = self.airframe.axial_drag_coefficient(cd0, 0.0);
-                    evaluation.axial_coefficient = axial;
-                    let along =
-                        (thrust - q * self.reference_area_m2 * axial) / mass.mass_kg + gravity.dot(&self.rail_axis_enu);
-                    for i in 0..4 {
-                        dy[QUATERNION + i] = 0.0;
-                    }
-                    for i in 0..3 {
-                        dy[RATES + i] = 0.0;
-                    }
-                    along.max(0.0) * self.rail_axis_enu
+                    hold_attitude(dy);
+                    self.rail_acceleration(&query, &mut evaluation, gravity)?
                 } else {
-                    let axial = self.airframe.axial_drag_coefficient(cd0, alpha);
-                    evaluation.axial_coefficient = axial;
-                    let omega = state::rates(y);
-                    let (force_body, moment_body) = self.free_flight_loads(
-                        &relative_body,
-                        &omega,
-                        &mass,
-                        air,
-                        thrust,
-                        axial,
-                        coefficients.roll_forcing,
-                        coefficients.roll_damping,
-                    );
-                    let rate = state::quaternion_rate(&e, &omega);
-                    dy[QUATERNION..QUATERNION + 4].copy_from_slice(&rate);
-                    let inertia = Vector3::new(
-                        mass.inertia_transverse_kg_m2,
-                        mass.inertia_transverse_kg_m2,
-                        mass.inertia_axial_kg_m2,
-                    );
-                    let momentum = inertia.component_mul(&omega);
-                    let gyroscopic = omega.cross(&momentum);
-                    let inertia_rate =
-                        if mass.mass_flow_kg_s > 0.0 { self.inertia_rate(time_s)? } else { Vector3::zeros() };
-                    let omega_dot =
-                        (moment_body - gyroscopic - inertia_rate.component_mul(&omega)).component_div(&inertia);
-                    for i in 0..3 {
-                        dy[RATES + i] = omega_dot[i];
-                    }
-                    k * force_body / mass.mass_kg + gravity + coriolis
+                    let flow = BodyFlow { attitude, body_to_launch, relative_body };
+                    let (body_acceleration, attitude_rates) =
+                        self.free_flight_acceleration(&query, &flow, &state::rates(y), &mut evaluation)?;
+                    dy[QUATERNION..RATES + 3].copy_from_slice(&attitude_rates);
+                    body_acceleration + gravity + coriolis
                 }
             }
         };
@@ -439,13 +359,87 @@ impl<'a> Dynamics<'a> {
         Ok(())
     }
 
+    /// On the rail: the acceleration along the rail's axis, (T − D)/m + g·û, never below zero,
+    /// so the rocket does not slide back; D is the axial drag at zero angle of attack.
+    fn rail_acceleration(&self, query: &AeroQuery, evaluation: &mut Evaluation, gravity: Vector3) -> Result<Vector3> {
+        let cd0 = self.cd0(query)?;
+        let axial = self.airframe.axial_drag_coefficient(cd0, 0.0);
+        evaluation.axial_coefficient = axial;
+        let q = evaluation.dynamic_pressure_pa;
+        let along = (evaluation.thrust_n - q * self.reference_area_m2 * axial) / evaluation.mass.mass_kg
+            + gravity.dot(&self.rail_axis_enu);
+        Ok(along.max(0.0) * self.rail_axis_enu)
+    }
+
+    /// In free flight: the acceleration of thrust and the air's forces (ENU, m/s², without
+    /// gravity and Coriolis) and the derivatives of the attitude quaternion and the body rates
+    /// (Euler's equations with the İω term of a body whose inertia changes).
+    fn free_flight_acceleration(
+        &mut self,
+        query: &AeroQuery,
+        flow: &BodyFlow,
+        omega: &Vector3,
+        evaluation: &mut Evaluation,
+    ) -> Result<(Vector3, [f64; 7])> {
+        let coefficients = self.airframe.aerodynamics(query, &mut self.surfaces)?;
+        let cd0 = self.cd0(query)?;
+        let axial = self.airframe.axial_drag_coefficient(cd0, query.alpha_rad);
+        evaluation.axial_coefficient = axial;
+        let mass = evaluation.mass;
+        let (force_body, moment_body) = self.free_flight_loads(
+            &flow.relative_body,
+            omega,
+            &mass,
+            query.air,
+            evaluation.thrust_n,
+            axial,
+            coefficients.roll_forcing,
+            coefficients.roll_damping,
+        );
+        let mut rates = [0.0; 7];
+        rates[..4].copy_from_slice(&state::quaternion_rate(&flow.attitude, omega));
+        let inertia =
+            Vector3::new(mass.inertia_transverse_kg_m2, mass.inertia_transverse_kg_m2, mass.inertia_axial_kg_m2);
+        let momentum = inertia.component_mul(omega);
+        let gyroscopic = omega.cross(&momentum);
+        let inertia_rate = if mass.mass_flow_kg_s > 0.0 {
+            self.cache.inertia_rate(self.airframe, query.time_s)?
+        } else {
+            Vector3::zeros()
+        };
+        let omega_dot = (moment_body - gyroscopic - inertia_rate.component_mul(omega)).component_div(&inertia);
+        for i in 0..3 {
+            rates[4 + i] = omega_dot[i];
+        }
+        Ok((flow.body_to_launch * force_body / mass.mass_kg, rates))
+    }
+
+    /// Under canopy: the acceleration of every open canopy's drag, −½ρ(Σ C_D S)|v − w|(v − w)/m
+    /// (ENU, m/s², without gravity and Coriolis).
+    fn descent_acceleration(&self, time_s: f64, evaluation: &mut Evaluation) -> Result<Vector3> {
+        let mut drag_area_m2 = 0.0;
+        for &(index, open_time_s) in &self.open_canopies {
+            let parachute = &self.airframe.parachutes()[index];
+            drag_area_m2 += parachute.drag.drag_area_m2(&RecoveryContext {
+                time_since_deployment_s: time_s - open_time_s,
+                mach: evaluation.mach,
+                air: evaluation.air,
+            })?;
+        }
+        let air = evaluation.air;
+        let drag = -0.5 * air.density_kg_m3 * drag_area_m2 * evaluation.airspeed_m_s * evaluation.relative_enu_m_s;
+        evaluation.axial_coefficient = drag_area_m2 / self.reference_area_m2;
+        Ok(drag / evaluation.mass.mass_kg)
+    }
+
     /// [`Dynamics::evaluate`] for a recording row between steps: the model patches it makes or
     /// moves are put back afterwards, so the flight does not depend on where it is recorded.
     pub fn evaluate_detached(&mut self, time_s: f64, y: &StateVector) -> Result<Evaluation> {
-        let kept = (self.gravity_patch, self.air_patch, self.inertia_rate_cache, self.last);
+        let (saved, last) = (self.cache.clone(), self.last);
         let mut dy = [0.0; super::integrator::STATE_LEN];
         let evaluation = self.evaluate(time_s, y, &mut dy);
-        (self.gravity_patch, self.air_patch, self.inertia_rate_cache, self.last) = kept;
+        self.cache.restore_approximations(&saved);
+        self.last = last;
         evaluation
     }
 
@@ -484,119 +478,6 @@ impl<'a> Dynamics<'a> {
             evaluation.static_margin_cal = (moment / cn - cg_m) / self.reference_diameter_m;
         }
         Ok(())
-    }
-
-    /// The air at `height_m` from a quadratic patch: the model asked at three heights
-    /// [`AIR_PATCH_HALF_WIDTH_M`] apart and interpolated between them, made afresh outside them.
-    /// Inside a layer the state varies as e^(−h/H) with H ≈ 8 km, so the interpolation is off by
-    /// about (δ/H)³/6 ≈ 3e-9 of itself; within δ of a layer's base, where the temperature's slope
-    /// changes, by up to 1e-4 K. A height where the model refuses a neighbour is asked directly.
-    fn air(&mut self, height_m: f64) -> Result<AirState> {
-        if let Some(patch) = &self.air_patch {
-            let u = (height_m - patch.centre_m) / AIR_PATCH_HALF_WIDTH_M;
-            if u.abs() <= 1.0 {
-                // Lagrange weights of the three heights at −δ, 0, +δ.
-                let (below, centre, above) = (0.5 * u * (u - 1.0), 1.0 - u * u, 0.5 * u * (u + 1.0));
-                let mix = |f: fn(&AirState) -> f64| {
-                    below * f(&patch.states[0]) + centre * f(&patch.states[1]) + above * f(&patch.states[2])
-                };
-                return Ok(AirState {
-                    temperature_k: mix(|a| a.temperature_k),
-                    pressure_pa: mix(|a| a.pressure_pa),
-                    density_kg_m3: mix(|a| a.density_kg_m3),
-                    speed_of_sound_m_s: mix(|a| a.speed_of_sound_m_s),
-                    viscosity_pa_s: mix(|a| a.viscosity_pa_s),
-                });
-            }
-        }
-        let atmosphere = self.environment.atmosphere();
-        let at = |h: f64| atmosphere.air(&AtmosphereContext { height_m: h });
-        let centre = at(height_m)?;
-        match (at(height_m - AIR_PATCH_HALF_WIDTH_M), at(height_m + AIR_PATCH_HALF_WIDTH_M)) {
-            (Ok(below), Ok(above)) => {
-                self.air_patch = Some(AirPatch { centre_m: height_m, states: [below, centre, above] })
-            }
-            _ => self.air_patch = None,
-        }
-        Ok(centre)
-    }
-
-    /// Gravity at `position` from a first-order Taylor patch: the model's value and gradient at a
-    /// point, used within [`GRAVITY_PATCH_RADIUS_M`] of it and made afresh beyond. Gravity's
-    /// second derivative is about 3g/R² (R the Earth's radius), so over 100 m the patch is off by
-    /// under 1e-8 m/s², a billionth of g, while the model is asked four times a patch instead of
-    /// six times a step.
-    fn gravity(&mut self, position: Vector3) -> Result<Vector3> {
-        if let Some(patch) = &self.gravity_patch {
-            let offset = position - patch.origin;
-            if offset.norm_squared() < GRAVITY_PATCH_RADIUS_M * GRAVITY_PATCH_RADIUS_M {
-                return Ok(patch.value + patch.gradient * offset);
-            }
-        }
-        let site = self.environment.site();
-        let model = self.environment.gravity();
-        let at = |p: Vector3| model.acceleration_enu_m_s2(&GravityContext { site, position_enu_m: p });
-        let value = at(position)?;
-        let mut gradient = Matrix3::zeros();
-        for axis in 0..3 {
-            let mut shifted = position;
-            shifted[axis] += GRAVITY_GRADIENT_STEP_M;
-            gradient.set_column(axis, &((at(shifted)? - value) / GRAVITY_GRADIENT_STEP_M));
-        }
-        self.gravity_patch = Some(GravityPatch { origin: position, value, gradient });
-        Ok(value)
-    }
-
-    /// The mass properties; after the last burnout they no longer change, so they are asked
-    /// once and kept.
-    fn mass_properties(&mut self, time_s: f64) -> Result<MassProperties> {
-        if time_s >= self.burnout_s {
-            if let Some(dry) = self.after_burnout {
-                return Ok(dry);
-            }
-            let dry = self.airframe.mass_properties(time_s)?;
-            self.after_burnout = Some(dry);
-            return Ok(dry);
-        }
-        self.airframe.mass_properties(time_s)
-    }
-
-    /// The mass properties at `time_s` and, under power, the thrust (None after the last
-    /// burnout, where the thrust is asked on its own): both asked once for a time and kept
-    /// until another is asked, the same numbers.
-    fn mass_and_thrust(&mut self, time_s: f64) -> Result<(MassProperties, Option<f64>)> {
-        if time_s >= self.burnout_s {
-            return Ok((self.mass_properties(time_s)?, None));
-        }
-        if let Some((at_s, mass, thrust)) = self.burning_at {
-            if at_s.to_bits() == time_s.to_bits() {
-                return Ok((mass, Some(thrust)));
-            }
-        }
-        let mass = self.airframe.mass_properties(time_s)?;
-        let thrust = self.airframe.thrust_n(time_s)?;
-        self.burning_at = Some((time_s, mass, thrust));
-        Ok((mass, Some(thrust)))
-    }
-
-    /// dI/dt about the centre of mass (transverse, transverse, axial), kg·m²/s, by a central
-    /// difference over ±0.1 ms (a tenth of the shortest step a burn takes here).
-    fn inertia_rate(&mut self, time_s: f64) -> Result<Vector3> {
-        const HALF_SPAN_S: f64 = 1e-4;
-        // İ changes with the mass flow, over tenths of a second; one value serves 5 ms.
-        const REUSE_S: f64 = 5e-3;
-        if let Some((at_s, rate)) = self.inertia_rate_cache {
-            if (time_s - at_s).abs() < REUSE_S {
-                return Ok(rate);
-            }
-        }
-        let before = self.airframe.mass_properties(time_s - HALF_SPAN_S)?;
-        let after = self.airframe.mass_properties(time_s + HALF_SPAN_S)?;
-        let transverse = (after.inertia_transverse_kg_m2 - before.inertia_transverse_kg_m2) / (2.0 * HALF_SPAN_S);
-        let axial = (after.inertia_axial_kg_m2 - before.inertia_axial_kg_m2) / (2.0 * HALF_SPAN_S);
-        let rate = Vector3::new(transverse, transverse, axial);
-        self.inertia_rate_cache = Some((time_s, rate));
-        Ok(rate)
     }
 
     /// Body-axis force (thrust, axial drag, normal forces) and moment about the centre of mass.

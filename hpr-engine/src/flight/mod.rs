@@ -24,6 +24,7 @@ mod geodesy;
 pub mod integrator;
 pub(crate) mod json_read;
 mod metrics;
+mod model_cache;
 mod recording;
 mod run;
 mod state;

@@ -96,8 +96,6 @@ struct Run<'a> {
     axis_angles_at: Option<([u64; 4], (f64, f64))>,
     ended: bool,
     elevation_m: f64,
-    /// `HPR_DEBUG_STEPS` is set: print the early steps (looked up once a flight, not a step).
-    debug_steps: bool,
 }
 
 /// Flies the airframe, keeping what `keep` says.
@@ -112,7 +110,9 @@ pub fn fly(
     let heading = options.heading_deg.to_radians();
     let attitude = state::rail_attitude(inclination, heading);
     let rail_axis = state::body_to_launch(&attitude).column(2).into_owned();
-    let drag = options.drag.as_deref();
+    // The drag the flight is given, or the airframe's own: the flight asks one model either way.
+    let own_drag = airframe.own_drag();
+    let drag = options.drag.as_deref().unwrap_or(own_drag.as_ref());
     let mut dynamics = Dynamics::new(
         airframe,
         environment,
@@ -218,7 +218,6 @@ pub fn fly(
         axis_angles_at: None,
         ended: false,
         elevation_m: environment.site().elevation_m,
-        debug_steps: std::env::var("HPR_DEBUG_STEPS").is_ok(),
     };
     run.integrate(liftoff_s, y)?;
     run.finish(environment)
@@ -520,9 +519,6 @@ impl Run<'_> {
                 }
                 Attempt::Accepted { step, next_h } => (step, next_h),
             };
-            if self.debug_steps && t < 0.4 {
-                eprintln!("step t0={:.6} h={:.6} v0={:?} v1={:?}", step.t0, step.h, &step.y0[3..6], &step.y1[3..6]);
-            }
             h = next_h;
             if let Some((te, crossing)) = self.earliest_crossing(&step) {
                 self.rows_in(&step, te, false)?;

@@ -12,8 +12,9 @@ use serde::Serialize;
 use super::dispersion::Dispersion;
 use super::draws::FlightRng;
 use super::outcomes::OutcomeSlots;
-use super::scaled_models::{DispersedWind, OwnDragScaled, ScaledDrag};
+use super::scaled_models::{DispersedWind, ScaledDrag};
 use super::statistics::{LandingEllipses, Spread};
+use crate::airframe::Airframe;
 use crate::environment::Environment;
 use crate::flight::{fly_summary, Flight, FlightOptions, Summary};
 use crate::motor::Motor;
@@ -447,9 +448,8 @@ fn fly_one(
         Ok(inputs) => inputs,
         Err(error) => return Ok(failed(FailedAt::Inputs, error.to_string(), drawn.columns)),
     };
-    let airframe = OwnDragScaled { inner: &dispersed, scale: drawn.drag_scale };
     // The summary alone: no recording, flags or notes, which the run does not keep.
-    match fly_summary(&airframe, &environment, rail_length_m, &flight_options) {
+    match fly_summary(&dispersed, &environment, rail_length_m, &flight_options) {
         Ok(summary) => {
             Ok(FlightResult { index, inputs: drawn.columns, outcomes: slots.values(&summary), failure: None })
         }
@@ -521,9 +521,9 @@ fn dispersed_inputs(
     flight.inclination_deg = inclination_deg;
     flight.heading_deg = heading_deg.rem_euclid(360.0);
     if d.drag_sd_fraction > 0.0 {
-        if let Some(drag) = flight.drag.take() {
-            flight.drag = Some(Arc::new(ScaledDrag { inner: drag, scale: drawn.drag_scale }));
-        }
+        // The drag the flight is given, or the rocket's own build-up, scaled.
+        let inner = flight.drag.take().unwrap_or_else(|| dispersed.own_drag());
+        flight.drag = Some(Arc::new(ScaledDrag { inner, scale: drawn.drag_scale }));
     }
     Ok((dispersed, environment, flight))
 }

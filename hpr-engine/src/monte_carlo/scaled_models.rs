@@ -1,12 +1,10 @@
-//! The wrappers a dispersed flight flies through: a drag scaled by a factor, a wind scaled in
-//! speed and turned in direction, and an airframe whose own drag is scaled.
+//! The wrappers a dispersed flight flies through: a drag scaled by a factor (the rocket's own
+//! or the one it is given), and a wind scaled in speed and turned in direction.
 
 use std::sync::Arc;
 
 use hpr_api::{Drag, DragContext, Result, Vector3, Wind, WindContext};
 use serde::{Deserialize, Serialize};
-
-use crate::airframe::{AeroCoefficients, AeroQuery, Airframe, LiftingSurface, MassProperties, Parachute, RailGuides};
 
 /// A drag model's C_D0 times a factor.
 #[derive(Debug, Serialize, Deserialize)]
@@ -80,80 +78,6 @@ impl Wind for DispersedWind {
         // A clockwise turn by θ of (east, north): east' = e cos θ + n sin θ, north' = −e sin θ + n cos θ.
         let (sin, cos) = (self.turn_sin, self.turn_cos);
         Ok(self.spec.speed_scale * Vector3::new(v.x * cos + v.y * sin, -v.x * sin + v.y * cos, v.z))
-    }
-}
-
-/// An airframe whose own zero-lift drag is scaled; everything else is the inner airframe's.
-#[derive(Debug)]
-pub struct OwnDragScaled<'a> {
-    /// The airframe.
-    pub inner: &'a dyn Airframe,
-    /// The factor on its own C_D0.
-    pub scale: f64,
-}
-
-impl Airframe for OwnDragScaled<'_> {
-    fn reference_diameter_m(&self) -> f64 {
-        self.inner.reference_diameter_m()
-    }
-    fn length_m(&self) -> f64 {
-        self.inner.length_m()
-    }
-    fn mass_properties(&self, time_s: f64) -> Result<MassProperties> {
-        self.inner.mass_properties(time_s)
-    }
-    fn dry_cg_m(&self) -> f64 {
-        self.inner.dry_cg_m()
-    }
-    fn thrust_n(&self, time_s: f64) -> Result<f64> {
-        self.inner.thrust_n(time_s)
-    }
-    fn burnout_time_s(&self) -> f64 {
-        self.inner.burnout_time_s()
-    }
-    fn ejection_time_s(&self, motor: usize) -> Option<f64> {
-        self.inner.ejection_time_s(motor)
-    }
-    fn aerodynamics(&self, query: &AeroQuery, surfaces: &mut Vec<LiftingSurface>) -> Result<AeroCoefficients> {
-        let mut coefficients = self.inner.aerodynamics(query, surfaces)?;
-        coefficients.cd0 *= self.scale;
-        Ok(coefficients)
-    }
-    fn axial_drag_coefficient(&self, cd0: f64, alpha_rad: f64) -> f64 {
-        self.inner.axial_drag_coefficient(cd0, alpha_rad)
-    }
-    fn rail_guides(&self) -> RailGuides {
-        self.inner.rail_guides()
-    }
-    fn nozzle(&self) -> (f64, f64) {
-        self.inner.nozzle()
-    }
-    fn parachutes(&self) -> &[Parachute] {
-        self.inner.parachutes()
-    }
-    // Under a drag override the inner airframe skips its own C_D0 (the drag build-up was a
-    // tenth of a dispersed flight when this fell back to `aerodynamics`); the scale applies to
-    // the C_D0 alone, so what is left needs none.
-    fn aerodynamics_without_cd0(
-        &self,
-        query: &AeroQuery,
-        surfaces: &mut Vec<LiftingSurface>,
-    ) -> Result<AeroCoefficients> {
-        self.inner.aerodynamics_without_cd0(query, surfaces)
-    }
-    fn lifting_surfaces_at(&self, query: &AeroQuery, surfaces: &mut Vec<LiftingSurface>) -> Result<()> {
-        self.inner.lifting_surfaces_at(query, surfaces)
-    }
-    // Without these a dispersed flight stepped over the thrust curve's bends that the same
-    // flight flown alone ends its steps at, and came out other than it.
-    fn thrust_breakpoints_s(&self) -> Vec<f64> {
-        self.inner.thrust_breakpoints_s()
-    }
-    fn validated_mach_limit(&self) -> f64 {
-        self.inner.validated_mach_limit()
-    }
-    fn validated_alpha_limit_rad(&self) -> f64 {
-        self.inner.validated_alpha_limit_rad()
     }
 }
 

@@ -1,8 +1,10 @@
 //! The rocket as the flight sees it.
 
-use hpr_api::Result;
+use std::sync::Arc;
 
-use super::Rocket;
+use hpr_api::{Drag, Result};
+
+use super::{BuildUpDrag, Rocket};
 use crate::airframe::{AeroCoefficients, AeroQuery, Airframe, LiftingSurface, MassProperties, Parachute, RailGuides};
 
 impl Airframe for Rocket {
@@ -41,9 +43,16 @@ impl Airframe for Rocket {
 
     fn aerodynamics(&self, query: &AeroQuery, surfaces: &mut Vec<LiftingSurface>) -> Result<AeroCoefficients> {
         self.lifting_surfaces(query.mach, query.alpha_rad, surfaces);
-        let cd0 = self.drag_breakdown_in(query.mach, query.airspeed_m_s, &query.air, query.thrusting)?.total;
         let (roll_forcing, roll_damping) = self.roll_coefficients(query.mach);
-        Ok(AeroCoefficients { cd0, roll_forcing, roll_damping })
+        Ok(AeroCoefficients { roll_forcing, roll_damping })
+    }
+
+    fn own_drag(&self) -> Arc<dyn Drag> {
+        Arc::new(BuildUpDrag::of(self))
+    }
+
+    fn inertia_rate_may_be_reused(&self) -> bool {
+        self.compiled.motors.iter().all(|m| m.motor.model().inertia_rate_may_be_reused())
     }
 
     fn axial_drag_coefficient(&self, cd0: f64, alpha_rad: f64) -> f64 {
@@ -70,16 +79,6 @@ impl Airframe for Rocket {
 
     fn validated_mach_limit(&self) -> f64 {
         crate::aero::VALIDATED_MACH_LIMIT
-    }
-
-    fn aerodynamics_without_cd0(
-        &self,
-        query: &AeroQuery,
-        surfaces: &mut Vec<LiftingSurface>,
-    ) -> Result<AeroCoefficients> {
-        self.lifting_surfaces(query.mach, query.alpha_rad, surfaces);
-        let (roll_forcing, roll_damping) = self.roll_coefficients(query.mach);
-        Ok(AeroCoefficients { cd0: 0.0, roll_forcing, roll_damping })
     }
 
     fn lifting_surfaces_at(&self, query: &AeroQuery, surfaces: &mut Vec<LiftingSurface>) -> Result<()> {

@@ -9,8 +9,11 @@
 //! its mass properties) the design is compiled again. Compiling was a seventh of a dispersed
 //! flight's time.
 
+use std::sync::Arc;
+
 use hpr_api::Result;
 
+use super::compiled::Compiled;
 use super::design::Design;
 use super::Rocket;
 use crate::mass::MassElement;
@@ -33,7 +36,7 @@ impl Rocket {
     /// the rocket's mass and centre-of-mass overrides, the motors, the lags) and building it
     /// from that design, with the same errors.
     pub fn with_dispersed_parts(&self, parts: DispersedParts) -> Result<Rocket> {
-        let mut design = self.design.clone();
+        let mut design = Design::clone(&self.design);
         if let Some((mass_kg, cg_m)) = parts.structure {
             design.overrides.mass_kg = Some(mass_kg);
             design.overrides.cg_m = Some(cg_m);
@@ -46,12 +49,12 @@ impl Rocket {
         }
         match self.structure_for(parts.structure)? {
             Some(structure) if self.same_motor_dimensions(&design) => {
-                let mut compiled = self.compiled.clone();
+                let mut compiled = Compiled::clone(&self.compiled);
                 compiled.structure = structure;
                 for (placed, mounted) in compiled.motors.iter_mut().zip(&design.motors) {
                     placed.motor = mounted.motor.clone();
                 }
-                Ok(Rocket { design, compiled })
+                Ok(Rocket { design: Arc::new(design), compiled: Arc::new(compiled) })
             }
             _ => Rocket::from_design(design),
         }
@@ -181,7 +184,7 @@ mod tests {
             {
                 let parts = parts(&rocket, mass_scale, cg_shift_m, impulse, burn, lag_s);
                 let quick = rocket.with_dispersed_parts(parts.clone()).unwrap();
-                let mut design = rocket.design.clone();
+                let mut design = Design::clone(&rocket.design);
                 let (mass_kg, cg_m) = parts.structure.unwrap();
                 design.overrides.mass_kg = Some(mass_kg);
                 design.overrides.cg_m = Some(cg_m);
@@ -205,7 +208,7 @@ mod tests {
         let mut parts = parts(&rocket, 1.0, 0.0, 1.0, 1.0, 1.0);
         parts.structure = Some((-1.0, 1.0));
         let quick = rocket.with_dispersed_parts(parts).unwrap_err().to_string();
-        let mut design = rocket.design.clone();
+        let mut design = Design::clone(&rocket.design);
         design.overrides.mass_kg = Some(-1.0);
         assert_eq!(quick, Rocket::from_design(design).unwrap_err().to_string());
     }

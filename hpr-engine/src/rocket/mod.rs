@@ -20,6 +20,7 @@
 //! are answered from geometry worked out once.
 
 mod airframe_impl;
+mod build_up_drag;
 mod builder;
 mod compiled;
 pub mod component;
@@ -35,6 +36,7 @@ use std::sync::Arc;
 
 use hpr_api::{AirState, HprError, Result};
 
+pub use build_up_drag::BuildUpDrag;
 pub use builder::{
     FinOptions, MassOptions, MotorTubeOptions, NoseOptions, ParachuteOptions, TransitionOptions, TubeOptions,
 };
@@ -54,11 +56,12 @@ use crate::mass::MassElement;
 use crate::motor::Motor;
 use compiled::Compiled;
 
-/// A rocket: its design and the compiled form the flight reads.
+/// A rocket: its design and the compiled form the flight reads, each shared, so a copy of the
+/// rocket (its own drag model holds one) costs two reference counts.
 #[derive(Debug, Clone)]
 pub struct Rocket {
-    design: Design,
-    compiled: Compiled,
+    design: Arc<Design>,
+    compiled: Arc<Compiled>,
 }
 
 impl PartialEq for Rocket {
@@ -88,7 +91,7 @@ impl Rocket {
     pub fn from_design(design: Design) -> Result<Self> {
         hpr_api::require_positive("a rocket's diameter", design.diameter_m, "m")?;
         let compiled = Compiled::new(&design)?;
-        Ok(Self { design, compiled })
+        Ok(Self { design: Arc::new(design), compiled: Arc::new(compiled) })
     }
 
     /// The design.
@@ -99,11 +102,11 @@ impl Rocket {
     /// Changes the design through `change`, keeping the change only if the result is a valid
     /// rocket.
     pub fn update<T>(&mut self, change: impl FnOnce(&mut Design) -> Result<T>) -> Result<T> {
-        let mut design = self.design.clone();
+        let mut design = Design::clone(&self.design);
         let value = change(&mut design)?;
         let compiled = Compiled::new(&design)?;
-        self.design = design;
-        self.compiled = compiled;
+        self.design = Arc::new(design);
+        self.compiled = Arc::new(compiled);
         Ok(value)
     }
 
@@ -145,12 +148,12 @@ impl Rocket {
 
     /// Adds a note (a design-file reader's warning).
     pub fn add_note(&mut self, note: impl Into<String>) {
-        self.design.notes.push(note.into());
+        Arc::make_mut(&mut self.design).notes.push(note.into());
     }
 
     /// Sets the configuration name.
     pub fn set_configuration(&mut self, configuration: Option<String>) {
-        self.design.configuration = configuration;
+        Arc::make_mut(&mut self.design).configuration = configuration;
     }
 
     /// Adds a part; returns its index (the `parent` of parts attached to it). Refused, with
@@ -177,7 +180,7 @@ impl Rocket {
 
     /// Whether body lift is added at angle of attack (default true, as OpenRocket).
     pub fn set_body_lift(&mut self, body_lift: bool) {
-        self.design.body_lift = body_lift;
+        Arc::make_mut(&mut self.design).body_lift = body_lift;
     }
 
     /// Puts `motor` in the motor mount that is component `mount`; `nozzle_m` places its nozzle

@@ -5,13 +5,14 @@
 use std::sync::Arc;
 
 use hpr_api::{
-    AirState, Atmosphere, AtmosphereContext, Gravity, GravityContext, Recovery, RecoveryContext, Result, Site, Vector3,
-    Wind, WindContext,
+    AirState, Atmosphere, AtmosphereContext, Drag, Gravity, GravityContext, Recovery, RecoveryContext, Result, Site,
+    Vector3, Wind, WindContext,
 };
 use hpr_engine::airframe::{
     AeroCoefficients, AeroQuery, Airframe, LiftingSurface, MassProperties, Parachute, RailGuides, Trigger,
 };
 use hpr_engine::environment::Environment;
+use hpr_models::drag::ConstantDrag;
 use serde::{Deserialize, Serialize};
 
 /// Air of one density at every height (0 for a vacuum), with sea-level sound speed.
@@ -175,7 +176,10 @@ impl Airframe for TestBody {
     fn aerodynamics(&self, _query: &AeroQuery, surfaces: &mut Vec<LiftingSurface>) -> Result<AeroCoefficients> {
         surfaces.clear();
         surfaces.extend_from_slice(&self.surfaces);
-        Ok(AeroCoefficients { cd0: self.cd0, roll_forcing: 0.0, roll_damping: 0.0 })
+        Ok(AeroCoefficients { roll_forcing: 0.0, roll_damping: 0.0 })
+    }
+    fn own_drag(&self) -> Arc<dyn Drag> {
+        Arc::new(ConstantDrag::new(self.cd0).unwrap())
     }
     fn axial_drag_coefficient(&self, cd0: f64, _alpha_rad: f64) -> f64 {
         cd0

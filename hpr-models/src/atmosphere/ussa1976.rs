@@ -201,6 +201,12 @@ impl Atmosphere for Ussa1976 {
     fn air(&self, context: &AtmosphereContext) -> Result<AirState> {
         Self::air_at(context.height_m)
     }
+
+    // Smooth within each layer; at a layer's base, where the temperature's slope changes, the
+    // interpolation is off by up to 1e-4 K within 20 m of it.
+    fn may_be_interpolated(&self) -> bool {
+        true
+    }
 }
 
 #[cfg(test)]

@@ -60,6 +60,10 @@ impl Gravity for Ellipsoidal {
         let up_ecef = ellipsoid_normal_ecef(&ecef_m);
         Ok(frame.to_enu(&(up_ecef * -magnitude_m_s2)))
     }
+    // The Earth's field: smooth to within 1e-8 m/s² of a linear patch over 100 m.
+    fn may_be_linearised(&self) -> bool {
+        true
+    }
 }
 
 #[cfg(test)]

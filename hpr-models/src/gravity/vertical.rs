@@ -31,6 +31,10 @@ impl Gravity for Vertical {
         let (magnitude_m_s2, _, _) = Ellipsoidal::locate(context)?;
         Ok(Vector3::new(0.0, 0.0, -magnitude_m_s2))
     }
+    // The Earth's field: smooth to within 1e-8 m/s² of a linear patch over 100 m.
+    fn may_be_linearised(&self) -> bool {
+        true
+    }
 }
 
 #[cfg(test)]

@@ -42,6 +42,10 @@ impl Gravity for VerticalTaylor {
         }
         Ok(Vector3::new(0.0, 0.0, -gravity_m_s2))
     }
+    // The Earth's field: smooth to within 1e-8 m/s² of a linear patch over 100 m.
+    fn may_be_linearised(&self) -> bool {
+        true
+    }
 }
 
 #[cfg(test)]

@@ -343,6 +343,11 @@ impl Motor for ThrustCurveMotor {
         self.times_s.clone()
     }
 
+    // The propellant burns with the thrust, which is continuous, so the inertia's rate is too.
+    fn inertia_rate_may_be_reused(&self) -> bool {
+        true
+    }
+
     fn thrust_n(&self, context: &MotorContext) -> Result<f64> {
         let time_s = checked_time_s(context)?;
         Ok(match self.segment(time_s) {

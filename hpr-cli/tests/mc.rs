@@ -77,3 +77,35 @@ fn the_export_is_byte_identical_on_one_thread_and_on_two() {
     assert_eq!(export("1"), export("2"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+const CALISTO: &str =
+    concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/designs/rocketpy-calisto-tests-motor-at-minus-1.373.json");
+
+#[test]
+fn the_sensitivity_table_names_each_scattered_input_on_the_bundled_rocket_and_calisto() {
+    let scatter = ["--mass-sd", "0.02", "--drag-sd", "0.05", "--impulse-sd", "0.03", "--wind-sd", "0.2"];
+    for design in [None, Some(CALISTO)] {
+        let mut arguments = vec!["mc", "--runs", "30", "--seed", "4", "--wind", "5", "--sensitivity"];
+        arguments.extend(design);
+        arguments.extend(scatter);
+        let output = hpr(&arguments);
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        let text = String::from_utf8(output.stdout).unwrap();
+        assert!(text.contains("sensitivity over 30 flights"), "{text}");
+        for outcome in ["apogee_m", "max_speed_m_s", "rail_exit_speed_m_s", "landing_east_m", "landing_distance_m"] {
+            assert!(text.contains(&format!("\n{outcome}: mean ")), "{outcome} missing:\n{text}");
+        }
+        for input in ["mass_scale", "drag_scale", "motor_1_impulse_scale", "wind_speed_scale"] {
+            assert!(text.contains(&format!("  {input} ")), "{input} missing:\n{text}");
+        }
+        // The apogee's biggest driver of these is the impulse or the drag, on both rockets.
+        let apogee = text.split("\napogee_m: ").nth(1).unwrap();
+        let first = apogee.lines().nth(2).unwrap().split_whitespace().next().unwrap();
+        assert!(["motor_1_impulse_scale", "drag_scale"].contains(&first), "{apogee}");
+    }
+    let output = hpr(&["mc", "--runs", "30", "--impulse-sd", "0.03", "--sensitivity", "--json"]);
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(json["sensitivity"]["inputs"], serde_json::json!(["motor_1_impulse_scale"]));
+    let share = json["sensitivity"]["outcomes"][0]["inputs"][0]["variance_share"].as_f64().unwrap();
+    assert!(share > 0.9, "{share}");
+}

@@ -191,6 +191,19 @@ impl PyMonteCarlo {
         serialized_to_python(py, &self.inner.landing_distance_spread())
     }
 
+    /// Each scattered input's effect on the apogee, top speed, rail exit speed and landing
+    /// (east, north, distance), as ``hpr mc --sensitivity`` prints it: a dictionary with
+    /// ``flights`` (those that flew and went in), ``inputs`` (the scattered inputs' names) and
+    /// ``outcomes``, a list with one dictionary an outcome (``outcome``, ``mean``, ``sd``,
+    /// ``unexplained_share`` and ``inputs``, largest share first, each with its ``input``,
+    /// least-squares ``coefficient`` (the outcome's change per unit of the input),
+    /// ``standard_error``, ``ci95`` (half its 95% interval), ``input_sd``,
+    /// ``effect_of_one_sd`` and ``variance_share``, 0 to 1). ``outcomes`` is empty when fewer
+    /// flights flew than the inputs scattered + 2.
+    fn sensitivity(&self, py: Python<'_>) -> PyResult<PyObject> {
+        serialized_to_python(py, &self.inner.sensitivity())
+    }
+
     /// The run as the CSV text ``hpr mc --export`` writes.
     fn to_csv(&self) -> String {
         self.inner.to_csv()

@@ -141,3 +141,30 @@ def test_a_run_is_hpr_mcs_bit_for_bit(tmp_path):
     subprocess.run(arguments, check=True, capture_output=True)
     assert run.flown == 40
     assert exported.read_text() == run.to_csv()
+
+
+def test_sensitivity_names_each_scattered_input_and_its_share():
+    windy = hpr.Environment(0.0, 0.0, 0.0, wind_speed_m_s=5.0, wind_from_deg=270.0)
+    run = hpr.MonteCarlo(
+        first_rocket(), windy, 1.5, runs=60, seed=3,
+        impulse_sd_fraction=0.03, drag_sd_fraction=0.05, wind_sd_fraction=0.2,
+    )
+    table = run.sensitivity()
+    assert table["flights"] == 60
+    assert table["inputs"] == ["drag_scale", "motor_1_impulse_scale", "wind_speed_scale"]
+    outcomes = {o["outcome"]: o for o in table["outcomes"]}
+    assert list(outcomes) == [
+        "apogee_m", "max_speed_m_s", "rail_exit_speed_m_s",
+        "landing_east_m", "landing_north_m", "landing_distance_m",
+    ]
+    apogee = outcomes["apogee_m"]
+    slopes = {e["input"]: e for e in apogee["inputs"]}
+    # More impulse, higher; more drag, lower; the slope is the least-squares one of the arrays.
+    assert slopes["motor_1_impulse_scale"]["coefficient"] > 0 > slopes["drag_scale"]["coefficient"]
+    x = numpy.column_stack([numpy.ones(60)] + [run[name] for name in table["inputs"]])
+    fitted, *_ = numpy.linalg.lstsq(x, run["apogee_m"], rcond=None)
+    for k, name in enumerate(table["inputs"]):
+        assert slopes[name]["coefficient"] == pytest.approx(fitted[k + 1], rel=1e-9)
+    shares = sum(e["variance_share"] for e in apogee["inputs"]) + apogee["unexplained_share"]
+    assert shares == pytest.approx(1.0, abs=0.2)
+    assert outcomes["landing_distance_m"]["inputs"][0]["input"] == "wind_speed_scale"

@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use hpr_api::{HprError, Result};
-use hpr_engine::monte_carlo::{Dispersion, Ellipse, MonteCarlo, MonteCarloOptions, Spread};
+use hpr_engine::monte_carlo::{Dispersion, Ellipse, MonteCarlo, MonteCarloOptions, Sensitivity, Spread};
 
 use super::setup::SetupArgs;
 
@@ -64,6 +64,10 @@ pub struct McArgs {
     /// Print the run's summaries as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Also print each scattered input's effect on the apogee, top speed, rail exit speed and
+    /// landing: its regression slope with its 95% interval, and its share of the variance.
+    #[arg(long)]
+    pub sensitivity: bool,
 }
 
 impl McArgs {
@@ -117,7 +121,7 @@ pub fn run(args: &McArgs) -> Result<String> {
         std::fs::write(path, run.to_csv()).map_err(|error| HprError::io(path, &error))?;
     }
     if args.json {
-        let json = serde_json::json!({
+        let mut json = serde_json::json!({
             "hpr_version": run.hpr_version,
             "runs": run.runs,
             "seed": run.seed,
@@ -130,11 +134,18 @@ pub fn run(args: &McArgs) -> Result<String> {
             "landing_distance_spread": run.landing_distance_spread(),
             "landing_ellipses": run.landing_ellipses(),
         });
+        if args.sensitivity {
+            json["sensitivity"] = serde_json::to_value(run.sensitivity())
+                .map_err(|error| HprError::invalid(format!("the sensitivity would not serialize: {error}")))?;
+        }
         return serde_json::to_string_pretty(&json)
             .map(|text| text + "\n")
             .map_err(|error| HprError::invalid(format!("the run would not serialize: {error}")));
     }
     let mut text = summary_text(setup.rocket.name(), &run, elapsed_s, args.export.as_ref());
+    if args.sensitivity {
+        text.push_str(&sensitivity_text(&run.sensitivity()));
+    }
     for note in &setup.notes {
         let _ = writeln!(text, "note: {note}");
     }
@@ -181,6 +192,38 @@ fn summary_text(name: &str, run: &MonteCarlo, elapsed_s: f64, export: Option<&Pa
     }
     if let Some(path) = export {
         let _ = writeln!(out, "\nwrote {}", path.display());
+    }
+    out
+}
+
+/// The sensitivity table: for each outcome, its scattered inputs largest share first.
+fn sensitivity_text(table: &Sensitivity) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "\nsensitivity over {} flights (least-squares slopes; share of the variance)", table.flights);
+    if table.outcomes.is_empty() {
+        let _ = writeln!(
+            out,
+            "  too few flights for {} scattered inputs: a fit needs {} or more",
+            table.inputs.len(),
+            table.inputs.len() + 2
+        );
+        return out;
+    }
+    for outcome in &table.outcomes {
+        let _ = writeln!(out, "\n{}: mean {:.2}, sd {:.2}", outcome.outcome, outcome.mean, outcome.sd);
+        let _ = writeln!(out, "  {:<24}{:>14}{:>12}{:>14}{:>9}", "input", "slope", "± 95%", "1 sd moves", "share");
+        for effect in &outcome.inputs {
+            let _ = writeln!(
+                out,
+                "  {:<24}{:>14.4}{:>12.4}{:>14.3}{:>8.1}%",
+                effect.input,
+                effect.coefficient,
+                effect.ci95,
+                effect.effect_of_one_sd,
+                100.0 * effect.variance_share
+            );
+        }
+        let _ = writeln!(out, "  {:<24}{:>48.1}%", "not linear in these", 100.0 * outcome.unexplained_share);
     }
     out
 }

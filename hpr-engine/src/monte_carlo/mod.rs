@@ -22,9 +22,11 @@ pub mod draws;
 mod outcomes;
 pub mod run;
 pub mod scaled_models;
+pub mod sensitivity;
 pub mod statistics;
 
 pub use dispersion::Dispersion;
 pub use draws::FlightRng;
 pub use run::{FailedAt, FailureGroup, FlightResult, MonteCarlo, MonteCarloOptions, MAX_RUNS};
+pub use sensitivity::{InputEffect, OutcomeSensitivity, Sensitivity, SensitivityAccumulator, SENSITIVITY_OUTCOMES};
 pub use statistics::{Ellipse, LandingEllipses, Spread};

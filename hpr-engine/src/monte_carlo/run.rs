@@ -13,6 +13,7 @@ use super::dispersion::Dispersion;
 use super::draws::FlightRng;
 use super::outcomes::OutcomeSlots;
 use super::scaled_models::{DispersedWind, ScaledDrag};
+use super::sensitivity::{Sensitivity, SensitivityAccumulator};
 use super::statistics::{LandingEllipses, Spread};
 use crate::airframe::Airframe;
 use crate::environment::Environment;
@@ -285,6 +286,43 @@ impl MonteCarlo {
         draw(rocket, options, index).columns
     }
 
+    /// Each scattered input's effect on the apogee, top speed, rail exit speed and landing, over
+    /// the flights that flew (see [`super::sensitivity`]).
+    pub fn sensitivity(&self) -> Sensitivity {
+        let mut accumulator = SensitivityAccumulator::new(&self.input_columns, &self.outcome_columns);
+        for flight in self.flights.iter().filter(|f| f.failure.is_none()) {
+            accumulator.add(&flight.inputs, &flight.outcomes);
+        }
+        accumulator.sensitivity()
+    }
+
+    /// Flies one flight of a run with these options, with `inputs` (in the order of
+    /// [`MonteCarlo::input_column_names`]) in place of what its stream would draw, and returns
+    /// its summary: a single flight at chosen inputs, to check a run's sensitivities by finite
+    /// differences. An input whose deviation in `options` is zero is flown at its nominal
+    /// value, as in a run.
+    pub fn fly_inputs(
+        rocket: &Rocket,
+        environment: &Environment,
+        rail_length_m: f64,
+        options: &MonteCarloOptions,
+        inputs: &[f64],
+    ) -> Result<Summary> {
+        let columns = input_columns(rocket);
+        if inputs.len() != columns.len() {
+            return Err(HprError::invalid(format!(
+                "a flight of this rocket takes {} inputs ({}), got {}",
+                columns.len(),
+                columns.join(", "),
+                inputs.len()
+            )));
+        }
+        options.dispersion.validate()?;
+        let drawn = drawn_from_columns(rocket, inputs.to_vec());
+        let (dispersed, environment, flight_options) = dispersed_inputs(rocket, environment, options, &drawn)?;
+        fly_summary(&dispersed, &environment, rail_length_m, &flight_options)
+    }
+
     /// The landing ellipses; `None` with fewer than three landings.
     pub fn landing_ellipses(&self) -> Option<LandingEllipses> {
         LandingEllipses::of(&self.column("landing_east_m")?, &self.column("landing_north_m")?)
@@ -408,7 +446,43 @@ fn draw(rocket: &Rocket, options: &MonteCarloOptions, index: usize) -> Drawn {
     let heading_deg = options.flight.heading_deg + d.heading_sd_deg * rng.standard_normal();
     let lags_s: Vec<f64> =
         rocket.parachute_devices().iter().map(|p| p.lag_s + d.deployment_lag_sd_s * rng.standard_normal()).collect();
+    drawn_with_columns(
+        mass_scale,
+        cg_shift_m,
+        drag_scale,
+        motors,
+        [wind_speed_scale, wind_from_shift_deg, inclination_deg, heading_deg],
+        lags_s,
+    )
+}
 
+/// The draws that `columns` (in the order of [`input_columns`]) hold.
+fn drawn_from_columns(rocket: &Rocket, columns: Vec<f64>) -> Drawn {
+    let motor_count = rocket.motors().len();
+    let motors = rocket
+        .motors()
+        .iter()
+        .enumerate()
+        .map(|(k, mounted)| {
+            let at = 3 + 3 * k;
+            (columns[at], columns[at + 1], mounted.motor.delay_s().map(|_| columns[at + 2]))
+        })
+        .collect();
+    let wind_at = 3 + 3 * motor_count;
+    let wind_and_rail = [columns[wind_at], columns[wind_at + 1], columns[wind_at + 2], columns[wind_at + 3]];
+    let lags_s = columns[wind_at + 4..].to_vec();
+    drawn_with_columns(columns[0], columns[1], columns[2], motors, wind_and_rail, lags_s)
+}
+
+/// The draws with their columns, in the order of [`input_columns`].
+fn drawn_with_columns(
+    mass_scale: f64,
+    cg_shift_m: f64,
+    drag_scale: f64,
+    motors: Vec<(f64, f64, Option<f64>)>,
+    [wind_speed_scale, wind_from_shift_deg, inclination_deg, heading_deg]: [f64; 4],
+    lags_s: Vec<f64>,
+) -> Drawn {
     let mut columns = vec![mass_scale, cg_shift_m, drag_scale];
     for (impulse, burn_time, delay) in &motors {
         columns.extend([*impulse, *burn_time, delay.unwrap_or(f64::NAN)]);
@@ -437,7 +511,19 @@ fn fly_one(
     slots: &OutcomeSlots,
     index: usize,
 ) -> Result<FlightResult> {
-    let drawn = draw(rocket, options, index);
+    fly_drawn(rocket, environment, rail_length_m, options, slots, index, draw(rocket, options, index))
+}
+
+/// Flies flight `index` with the inputs `drawn`.
+fn fly_drawn(
+    rocket: &Rocket,
+    environment: &Environment,
+    rail_length_m: f64,
+    options: &MonteCarloOptions,
+    slots: &OutcomeSlots,
+    index: usize,
+    drawn: Drawn,
+) -> Result<FlightResult> {
     let failed = |at: FailedAt, reason: String, inputs: Vec<f64>| FlightResult {
         index,
         inputs,

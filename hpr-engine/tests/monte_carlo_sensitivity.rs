@@ -19,12 +19,12 @@ fn scattered() -> Dispersion {
 
 /// An outcome of a summary by its run column's name (`landing_east_m` is the landing's `east_m`).
 fn outcome(summary: &Summary, name: &str) -> f64 {
-    let json = serde_json::to_value(summary).unwrap();
+    let json = serde_json::to_value(summary).expect("a summary is JSON");
     let value = match name.strip_prefix("landing_") {
         Some(inner) => &json["landing"][inner],
         None => &json[name],
     };
-    value.as_f64().unwrap()
+    value.as_f64().unwrap_or_else(|| panic!("{name} is not a number: {value}"))
 }
 
 #[test]

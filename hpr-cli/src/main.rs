@@ -29,6 +29,8 @@ enum Command {
     Convert(commands::convert::ConvertArgs),
     /// Fly a design many times with its inputs scattered: the spread of apogee and landing.
     Mc(Box<commands::mc::McArgs>),
+    /// Find the ballast or dimension that puts the apogee (or a margin) on a chosen value.
+    Solve(Box<commands::solve::SolveArgs>),
 }
 
 fn main() -> ExitCode {
@@ -41,6 +43,7 @@ fn main() -> ExitCode {
         Command::Motors(args) => commands::motors::run(args),
         Command::Convert(args) => commands::convert::run(args),
         Command::Mc(args) => commands::mc::run(args),
+        Command::Solve(args) => commands::solve::run(args),
     };
     match result {
         Ok(output) => {

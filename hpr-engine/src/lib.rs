@@ -10,3 +10,4 @@ pub mod mass;
 pub mod monte_carlo;
 pub mod motor;
 pub mod rocket;
+pub mod solve;

@@ -18,6 +18,7 @@ mod motor;
 mod pickling;
 mod registry;
 mod rocket;
+mod solve;
 
 use pyo3::prelude::*;
 
@@ -29,6 +30,7 @@ fn _hpr(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("HprError", m.py().get_type::<errors::HprError>())?;
     m.add_function(wrap_pyfunction!(registry::models, m)?)?;
     m.add_function(wrap_pyfunction!(materials::materials, m)?)?;
+    m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
     m.add_class::<drag_table::PyDragTable>()?;
     m.add_class::<motor::PyMotor>()?;
     m.add_class::<environment::PyEnvironment>()?;

@@ -63,6 +63,12 @@ impl PyRocket {
         Self { inner, file_drag: None, configuration: None }
     }
 
+    /// This rocket's file drag and configuration around another engine rocket (the same design
+    /// changed: with ballast, a dimension solved for).
+    pub fn with_inner(&self, inner: Rocket) -> Self {
+        Self { inner, ..self.clone() }
+    }
+
     /// The drag its design file sets, if it came from one that does.
     pub fn file_drag(&self) -> Option<Arc<dyn Drag>> {
         self.file_drag.clone()

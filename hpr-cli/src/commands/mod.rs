@@ -7,3 +7,4 @@ pub mod motor_table;
 pub mod motors;
 pub mod setup;
 pub mod sim;
+pub mod solve;

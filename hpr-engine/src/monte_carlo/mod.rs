@@ -19,7 +19,7 @@
 mod csv;
 pub mod dispersion;
 pub mod draws;
-mod outcomes;
+pub(crate) mod outcomes;
 pub mod run;
 pub mod scaled_models;
 pub mod sensitivity;

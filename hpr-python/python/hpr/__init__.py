@@ -19,6 +19,7 @@ from hpr._hpr import (
     __version__,
     materials,
     models,
+    solve,
 )
 
 __all__ = [
@@ -32,4 +33,5 @@ __all__ = [
     "__version__",
     "materials",
     "models",
+    "solve",
 ]

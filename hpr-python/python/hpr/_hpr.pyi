@@ -16,6 +16,23 @@ class HprError(ValueError): ...
 
 def models() -> list[dict[str, Any]]: ...
 def materials() -> list[dict[str, Any]]: ...
+def solve(
+    rocket: Rocket,
+    environment: Environment,
+    rail_length_m: float,
+    *,
+    value: float,
+    target: str = "apogee_m",
+    vary: str = "ballast_kg",
+    ballast_position_m: float | None = None,
+    bracket: tuple[float, float] | None = None,
+    tolerance: float | None = None,
+    max_flights: int = 40,
+    inclination_deg: float = 90.0,
+    heading_deg: float = 0.0,
+    drag_table: DragTable | None = None,
+    drag: Callable[[float, bool], float] | None = None,
+) -> dict[str, Any]: ...
 
 @final
 class DragTable:

@@ -238,3 +238,29 @@ fn the_summary_alone_is_the_whole_flights_summary_bit_for_bit() {
         Flight::new(&example_rocket, &site, -1.0, example::flight_options()).unwrap_err().to_string()
     );
 }
+
+#[test]
+fn slices_carried_as_text_join_bit_for_bit_failed_flights_and_all() {
+    // A mass deviation this wide draws masses below zero: failed flights, NaN in their columns.
+    let dispersion = Dispersion { mass_sd_fraction: 0.8, ..every_input_scattered() };
+    let options = options(10, 11, dispersion);
+    let (rocket, site) = (example::rocket().unwrap(), example::environment().unwrap());
+    let whole = MonteCarlo::run(&rocket, &site, example::RAIL_LENGTH_M, &options).unwrap();
+    assert!(whole.failed() > 0 && whole.flown() > 0, "{} failed", whole.failed());
+    let texts: Vec<String> = [6..10, 0..3, 3..6]
+        .map(|range| {
+            MonteCarlo::run_slice(&rocket, &site, example::RAIL_LENGTH_M, &options, range).unwrap().flights_json()
+        })
+        .into();
+    let nominal_only = MonteCarlo::run_slice(&rocket, &site, example::RAIL_LENGTH_M, &options, 0..0).unwrap();
+    let joined = nominal_only.join_flights_json(&texts).unwrap();
+    assert_eq!(joined.to_csv(), whole.to_csv());
+    let other_seed =
+        MonteCarlo::run_slice(&rocket, &site, example::RAIL_LENGTH_M, &crate::options(10, 12, dispersion), 0..3)
+            .unwrap()
+            .flights_json();
+    let error = nominal_only.join_flights_json(&[other_seed, texts[0].clone(), texts[2].clone()]).unwrap_err();
+    assert!(error.to_string().starts_with("slices of one run must share seed, runs and deviations"), "{error}");
+    let error = nominal_only.join_flights_json(&["{}".into()]).unwrap_err();
+    assert!(error.to_string().starts_with("slice 0 is not a run's flights as flights_json writes them"), "{error}");
+}

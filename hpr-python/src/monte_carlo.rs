@@ -44,6 +44,9 @@ use crate::rocket::PyRocket;
 ///     inclination_sd_deg: of the rail's angle above the horizon, degrees.
 ///     heading_sd_deg: of the rail's heading, degrees.
 ///     deployment_lag_sd_s: of each parachute's lag after its trigger, s.
+///     flights: ``(start, stop)`` to fly only flights ``start`` to ``stop - 1`` of the run (a
+///         slice, flown elsewhere and joined with ``join``; ``hpr.dask`` flies a run so);
+///         every flight by default. A slice's flights are the whole run's, bit for bit.
 ///
 /// Raises:
 ///     HprError: a standard deviation negative or not finite (named), a run count out of
@@ -61,7 +64,8 @@ impl PyMonteCarlo {
         rocket, environment, rail_length_m, runs=100, seed=0, inclination_deg=90.0, heading_deg=0.0,
         drag_table=None, drag=None, mass_sd_fraction=0.0, cg_sd_m=0.0, drag_sd_fraction=0.0,
         impulse_sd_fraction=0.0, burn_time_sd_fraction=0.0, delay_sd_s=0.0, wind_sd_fraction=0.0,
-        wind_from_sd_deg=0.0, inclination_sd_deg=0.0, heading_sd_deg=0.0, deployment_lag_sd_s=0.0
+        wind_from_sd_deg=0.0, inclination_sd_deg=0.0, heading_sd_deg=0.0, deployment_lag_sd_s=0.0,
+        flights=None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
@@ -86,6 +90,7 @@ impl PyMonteCarlo {
         inclination_sd_deg: f64,
         heading_sd_deg: f64,
         deployment_lag_sd_s: f64,
+        flights: Option<(usize, usize)>,
     ) -> PyResult<Self> {
         let drag_failure = Failure::default();
         // The same drag as a Flight of these arguments (and `hpr mc`) flies.
@@ -110,7 +115,10 @@ impl PyMonteCarlo {
         };
         let (airframe, site) = (rocket.inner(), environment.inner());
         // The run flies without the GIL; a drag or wind function takes it for each call.
-        let result = py.allow_threads(|| MonteCarlo::run(airframe, site, rail_length_m, &options));
+        let result = py.allow_threads(|| match flights {
+            None => MonteCarlo::run(airframe, site, rail_length_m, &options),
+            Some((start, stop)) => MonteCarlo::run_slice(airframe, site, rail_length_m, &options, start..stop),
+        });
         let failures = std::iter::once(&drag_failure).chain(environment.wind_failure());
         if let Some(error) = Failure::take_first(failures) {
             return Err(error);
@@ -202,6 +210,21 @@ impl PyMonteCarlo {
     /// flights flew than the inputs scattered + 2.
     fn sensitivity(&self, py: Python<'_>) -> PyResult<PyObject> {
         serialized_to_python(py, &self.inner.sensitivity())
+    }
+
+    /// The flights this run holds, with its seed, size, deviations and columns, as text that
+    /// ``join`` reads back bit for bit (every number as its IEEE-754 bits): how a slice flown
+    /// in another process comes back.
+    fn flights_json(&self) -> String {
+        self.inner.flights_json()
+    }
+
+    /// This run joined with the flights of ``slices`` (each a slice's ``flights_json()``, of
+    /// the same rocket, seed, runs and deviations): the whole run, in index order, the same
+    /// bit for bit as flown on one machine. Raises ``HprError`` for a slice of another run or
+    /// a flight missing or twice.
+    fn join(&self, slices: Vec<String>) -> PyResult<Self> {
+        Ok(Self { inner: self.inner.join_flights_json(&slices).py()? })
     }
 
     /// The run as the CSV text ``hpr mc --export`` writes.

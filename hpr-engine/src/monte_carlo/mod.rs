@@ -23,6 +23,7 @@ pub(crate) mod outcomes;
 pub mod run;
 pub mod scaled_models;
 pub mod sensitivity;
+mod slice_state;
 pub mod statistics;
 
 pub use dispersion::Dispersion;

@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use hpr_api::{HprError, Result};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::dispersion::Dispersion;
 use super::draws::FlightRng;
@@ -44,7 +44,7 @@ impl Default for MonteCarloOptions {
 }
 
 /// Where a failed flight failed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FailedAt {
     /// Its drawn inputs can't be flown (a mass below zero, say).

@@ -35,3 +35,6 @@ __all__ = [
     "models",
     "solve",
 ]
+
+# Imports nothing of Dask itself; after the names above, which it uses.
+from hpr import dask  # noqa: E402

@@ -264,3 +264,32 @@ fn slices_carried_as_text_join_bit_for_bit_failed_flights_and_all() {
     let error = nominal_only.join_flights_json(&["{}".into()]).unwrap_err();
     assert!(error.to_string().starts_with("slice 0 is not a run's flights as flights_json writes them"), "{error}");
 }
+
+#[test]
+fn a_streamed_run_writes_the_held_runs_bytes_and_keeps_the_same_summaries() {
+    let options = options(11, 3, Dispersion { mass_sd_fraction: 0.8, ..every_input_scattered() });
+    let (rocket, site) = (example::rocket().unwrap(), example::environment().unwrap());
+    let held = MonteCarlo::run(&rocket, &site, example::RAIL_LENGTH_M, &options).unwrap();
+    assert!(held.failed() > 0);
+    let mut bytes = Vec::new();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    let streamed = pool
+        .install(|| {
+            MonteCarlo::run_streamed_in_blocks(&rocket, &site, example::RAIL_LENGTH_M, &options, 4, &mut bytes, &|| {})
+        })
+        .unwrap();
+    assert_eq!(String::from_utf8(bytes).unwrap(), held.to_csv());
+    assert!(streamed.run.flights.is_empty(), "a streamed run holds no flights");
+    let figures = &streamed.figures;
+    assert_eq!((figures.flown(), figures.failed()), (held.flown(), held.failed()));
+    assert_eq!(figures.failures(), held.failures());
+    assert_eq!(figures.apogee_spread(), held.apogee_spread());
+    assert_eq!(figures.landing_distance_spread(), held.landing_distance_spread());
+    assert_eq!(figures.landing_ellipses(), held.landing_ellipses());
+    assert_eq!(figures.sensitivity(), held.sensitivity());
+    let mut sink = Vec::new();
+    let too_many = MonteCarloOptions { runs: 10_000_001, ..options.clone() };
+    let error = MonteCarlo::run_streamed(&rocket, &site, example::RAIL_LENGTH_M, &too_many, &mut sink, &|| {});
+    assert_eq!(error.unwrap_err().to_string(), "a run written as it flies takes 1 to 10000000 flights, got 10000001");
+    assert!(sink.is_empty(), "nothing written for a run refused");
+}

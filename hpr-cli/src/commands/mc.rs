@@ -9,7 +9,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use hpr_api::{HprError, Result};
-use hpr_engine::monte_carlo::{Dispersion, Ellipse, MonteCarlo, MonteCarloOptions, Sensitivity, Spread};
+use hpr_engine::monte_carlo::{
+    Dispersion, Ellipse, MonteCarlo, MonteCarloOptions, RunFigures, Sensitivity, Spread, StreamedRun,
+};
 
 use super::setup::SetupArgs;
 
@@ -19,7 +21,7 @@ pub struct McArgs {
     /// The design and its launch.
     #[command(flatten)]
     pub setup: SetupArgs,
-    /// How many flights, 1 to 100000.
+    /// How many flights: 1 to 100000, or to 10000000 with --export (written as they fly).
     #[arg(long, default_value_t = 100)]
     pub runs: usize,
     /// The run's seed.
@@ -111,40 +113,63 @@ pub fn run(args: &McArgs) -> Result<String> {
             let _ = write!(std::io::stderr(), "\r{:>3}% {flown}/{} flights", 100 * flown / args.runs, args.runs);
         }
     };
-    let run =
-        MonteCarlo::run_with_progress(&setup.rocket, &setup.environment, setup.rail_length_m, &options, &progress)?;
+    // With an export, the flights go to the file as they fly and only the summaries stay.
+    let streamed = match &args.export {
+        Some(path) => {
+            // A bad deviation is refused before the file is made.
+            options.dispersion.validate()?;
+            let file = std::fs::File::create(path).map_err(|error| HprError::io(path, &error))?;
+            let mut out = std::io::BufWriter::new(file);
+            MonteCarlo::run_streamed(
+                &setup.rocket,
+                &setup.environment,
+                setup.rail_length_m,
+                &options,
+                &mut out,
+                &progress,
+            )?
+        }
+        None => {
+            let run = MonteCarlo::run_with_progress(
+                &setup.rocket,
+                &setup.environment,
+                setup.rail_length_m,
+                &options,
+                &progress,
+            )?;
+            StreamedRun { figures: run.figures(), run }
+        }
+    };
     if show_progress {
         let _ = writeln!(std::io::stderr());
     }
     let elapsed_s = started.elapsed().as_secs_f64();
-    if let Some(path) = &args.export {
-        std::fs::write(path, run.to_csv()).map_err(|error| HprError::io(path, &error))?;
-    }
+    let (run, figures) = (&streamed.run, &streamed.figures);
     if args.json {
         let mut json = serde_json::json!({
             "hpr_version": run.hpr_version,
             "runs": run.runs,
             "seed": run.seed,
             "dispersion": run.dispersion,
-            "flown": run.flown(),
-            "failed": run.failed(),
-            "failures": run.failures(),
+            "flown": figures.flown(),
+            "failed": figures.failed(),
+            "failures": figures.failures(),
             "nominal": run.nominal,
-            "apogee_spread": run.apogee_spread(),
-            "landing_distance_spread": run.landing_distance_spread(),
-            "landing_ellipses": run.landing_ellipses(),
+            "apogee_spread": figures.apogee_spread(),
+            "landing_distance_spread": figures.landing_distance_spread(),
+            "landing_ellipses": figures.landing_ellipses(),
         });
         if args.sensitivity {
-            json["sensitivity"] = serde_json::to_value(run.sensitivity())
+            json["sensitivity"] = serde_json::to_value(figures.sensitivity())
                 .map_err(|error| HprError::invalid(format!("the sensitivity would not serialize: {error}")))?;
         }
         return serde_json::to_string_pretty(&json)
             .map(|text| text + "\n")
             .map_err(|error| HprError::invalid(format!("the run would not serialize: {error}")));
     }
-    let mut text = summary_text(setup.rocket.name(), &run, elapsed_s, args.export.as_ref());
+    let mut text = summary_text(setup.rocket.name(), run, figures, elapsed_s, args.export.as_ref());
     if args.sensitivity {
-        text.push_str(&sensitivity_text(&run.sensitivity()));
+        text.push_str(&sensitivity_text(&figures.sensitivity()));
     }
     for note in &setup.notes {
         let _ = writeln!(text, "note: {note}");
@@ -152,10 +177,16 @@ pub fn run(args: &McArgs) -> Result<String> {
     Ok(text)
 }
 
-fn summary_text(name: &str, run: &MonteCarlo, elapsed_s: f64, export: Option<&PathBuf>) -> String {
+fn summary_text(
+    name: &str,
+    run: &MonteCarlo,
+    figures: &RunFigures,
+    elapsed_s: f64,
+    export: Option<&PathBuf>,
+) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "{name}: {} flights, seed {}", run.runs, run.seed);
-    let _ = writeln!(out, "{} flown, {} failed, in {elapsed_s:.2} s", run.flown(), run.failed());
+    let _ = writeln!(out, "{} flown, {} failed, in {elapsed_s:.2} s", figures.flown(), figures.failed());
     let scattered: Vec<String> =
         run.dispersion.named().iter().filter(|(_, v)| *v > 0.0).map(|(n, v)| format!("{n} {v}")).collect();
     let _ =
@@ -166,11 +197,12 @@ fn summary_text(name: &str, run: &MonteCarlo, elapsed_s: f64, export: Option<&Pa
         run.nominal.apogee_m, run.nominal.landing.distance_m
     );
     let _ = writeln!(out, "\n{:<22}{:>10}{:>10}{:>10}{:>10}{:>10}", "", "mean", "sd", "5%", "50%", "95%");
-    for (label, spread) in [("apogee, m", run.apogee_spread()), ("landing distance, m", run.landing_distance_spread())]
+    for (label, spread) in
+        [("apogee, m", figures.apogee_spread()), ("landing distance, m", figures.landing_distance_spread())]
     {
         let _ = writeln!(out, "{}", spread_row(label, &spread));
     }
-    if let Some(ellipses) = run.landing_ellipses() {
+    if let Some(ellipses) = figures.landing_ellipses() {
         let _ = writeln!(out, "\nlanding ellipses (centre east, north; semi-axes; bearing of the long axis)");
         for (label, ellipse) in [
             ("50%", ellipses.confidence_50),
@@ -180,7 +212,7 @@ fn summary_text(name: &str, run: &MonteCarlo, elapsed_s: f64, export: Option<&Pa
             let _ = writeln!(out, "{}", ellipse_row(label, &ellipse));
         }
     }
-    for group in run.failures() {
+    for group in figures.failures() {
         let _ = writeln!(
             out,
             "failed at {}: {} flight(s), first #{}: {}",

@@ -6,27 +6,38 @@
 
 use std::fmt::Write;
 
-use super::run::MonteCarlo;
+use super::run::{FlightResult, MonteCarlo};
 
 impl MonteCarlo {
     /// The run as CSV text, as `hpr mc --export` writes it.
     pub fn to_csv(&self) -> String {
+        let mut text = self.csv_header();
+        for flight in &self.flights {
+            text.push_str(&Self::csv_row(flight));
+        }
+        text
+    }
+
+    /// The CSV's two comment lines and its header line.
+    pub(super) fn csv_header(&self) -> String {
         let mut text = String::new();
         let deviations: Vec<String> =
             self.dispersion.named().iter().map(|(name, value)| format!("{name}={}", number(*value))).collect();
         let _ = writeln!(text, "# hpr {} monte carlo: seed {}, runs {}", self.hpr_version, self.seed, self.runs);
         let _ = writeln!(text, "# {}", deviations.join(" "));
         let _ = writeln!(text, "{}", self.columns().join(","));
-        for flight in &self.flights {
-            let mut row: Vec<String> = vec![flight.index.to_string()];
-            row.extend(flight.inputs.iter().chain(&flight.outcomes).map(|v| number(*v)));
-            match &flight.failure {
-                None => row.extend(["flown".to_string(), String::new(), String::new()]),
-                Some((at, reason)) => row.extend(["failed".to_string(), at.name().to_string(), quoted(reason)]),
-            }
-            let _ = writeln!(text, "{}", row.join(","));
-        }
         text
+    }
+
+    /// One flight's CSV line.
+    pub(super) fn csv_row(flight: &FlightResult) -> String {
+        let mut row: Vec<String> = vec![flight.index.to_string()];
+        row.extend(flight.inputs.iter().chain(&flight.outcomes).map(|v| number(*v)));
+        match &flight.failure {
+            None => row.extend(["flown".to_string(), String::new(), String::new()]),
+            Some((at, reason)) => row.extend(["failed".to_string(), at.name().to_string(), quoted(reason)]),
+        }
+        row.join(",") + "\n"
     }
 }
 

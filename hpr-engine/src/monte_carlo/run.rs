@@ -1,7 +1,6 @@
 //! A Monte Carlo run: the rocket flown `runs` times, flight `i` with its inputs drawn from its
 //! own stream (see [`super::draws`]), in parallel over the cores, kept in index order.
 
-use std::collections::BTreeMap;
 use std::ops::Range;
 use std::sync::Arc;
 
@@ -13,7 +12,7 @@ use super::dispersion::Dispersion;
 use super::draws::FlightRng;
 use super::outcomes::OutcomeSlots;
 use super::scaled_models::{DispersedWind, ScaledDrag};
-use super::sensitivity::{Sensitivity, SensitivityAccumulator};
+use super::sensitivity::Sensitivity;
 use super::statistics::{LandingEllipses, Spread};
 use crate::airframe::Airframe;
 use crate::environment::Environment;
@@ -181,7 +180,7 @@ impl MonteCarlo {
         Ok(whole)
     }
 
-    fn prepare(
+    pub(super) fn prepare(
         rocket: &Rocket,
         environment: &Environment,
         rail_length_m: f64,
@@ -218,20 +217,7 @@ impl MonteCarlo {
 
     /// The failed flights grouped by where and why, in order of their first flight.
     pub fn failures(&self) -> Vec<FailureGroup> {
-        let mut groups: BTreeMap<(FailedAt, &str), FailureGroup> = BTreeMap::new();
-        for flight in &self.flights {
-            if let Some((at, reason)) = &flight.failure {
-                groups.entry((*at, reason.as_str())).and_modify(|g| g.count += 1).or_insert(FailureGroup {
-                    at: *at,
-                    reason: reason.clone(),
-                    count: 1,
-                    first_index: flight.index,
-                });
-            }
-        }
-        let mut groups: Vec<_> = groups.into_values().collect();
-        groups.sort_by_key(|g| g.first_index);
-        groups
+        self.figures().failures()
     }
 
     /// Every column's name, in the order of the CSV: `flight`, the drawn inputs, the outcomes,
@@ -272,12 +258,12 @@ impl MonteCarlo {
 
     /// The apogee's spread, m.
     pub fn apogee_spread(&self) -> Spread {
-        Spread::of(&self.column("apogee_m").unwrap_or_default())
+        self.figures().apogee_spread()
     }
 
     /// The landing distance's spread, m.
     pub fn landing_distance_spread(&self) -> Spread {
-        Spread::of(&self.column("landing_distance_m").unwrap_or_default())
+        self.figures().landing_distance_spread()
     }
 
     /// The inputs flight `index` of a run with these options draws, in the order of
@@ -289,11 +275,7 @@ impl MonteCarlo {
     /// Each scattered input's effect on the apogee, top speed, rail exit speed and landing, over
     /// the flights that flew (see [`super::sensitivity`]).
     pub fn sensitivity(&self) -> Sensitivity {
-        let mut accumulator = SensitivityAccumulator::new(&self.input_columns, &self.outcome_columns);
-        for flight in self.flights.iter().filter(|f| f.failure.is_none()) {
-            accumulator.add(&flight.inputs, &flight.outcomes);
-        }
-        accumulator.sensitivity()
+        self.figures().sensitivity()
     }
 
     /// Flies one flight of a run with these options, with `inputs` (in the order of
@@ -325,7 +307,7 @@ impl MonteCarlo {
 
     /// The landing ellipses; `None` with fewer than three landings.
     pub fn landing_ellipses(&self) -> Option<LandingEllipses> {
-        LandingEllipses::of(&self.column("landing_east_m")?, &self.column("landing_north_m")?)
+        self.figures().landing_ellipses()
     }
 }
 
@@ -388,7 +370,7 @@ fn number_or_nan(value: &serde_json::Value) -> Option<f64> {
     }
 }
 
-fn fly_range(
+pub(super) fn fly_range(
     rocket: &Rocket,
     environment: &Environment,
     rail_length_m: f64,

@@ -118,3 +118,71 @@ fn an_unknown_motor_fails_with_the_librarys_message() {
     let error = String::from_utf8(output.stderr).unwrap();
     assert!(error.starts_with("error: no motor with a bundled thrust curve matches `Z9000`; nearest: "), "{error}");
 }
+
+fn shared_weather_file(name: &str) -> Option<String> {
+    let path =
+        std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/rocketpy/data/weather"))
+            .join(name);
+    if path.is_file() {
+        Some(path.display().to_string())
+    } else {
+        println!("skipped: {} is not there (the team's shared data)", path.display());
+        None
+    }
+}
+
+#[test]
+fn sim_flies_a_day_of_an_era5_file_and_prints_its_air_shared_data() {
+    let Some(file) = shared_weather_file("bella_lui_weather_data_ERA5.nc") else { return };
+    let args = [
+        "sim",
+        "--weather",
+        &file,
+        "--time",
+        "2020-02-22T13:00Z",
+        "--latitude",
+        "47.213476",
+        "--longitude",
+        "9.003336",
+        "--elevation",
+        "407",
+    ];
+    let output = hpr(&args);
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        text.contains("air profile (bella_lui_weather_data_ERA5.nc at 2020-02-22T13:00Z, 47.213476° N 9.003336° E: 14 levels from 241 m to 4378 m, ussa1976 beyond)"),
+        "{text}"
+    );
+    assert!(text.contains("wind profile (14 levels of the same file)"), "{text}");
+    let outside =
+        hpr(&["sim", "--weather", &file, "--time", "2020-02-23T13:00Z", "--latitude", "47.2", "--longitude", "9.0"]);
+    assert!(!outside.status.success());
+    assert_eq!(
+        String::from_utf8_lossy(&outside.stderr),
+        "error: bella_lui_weather_data_ERA5.nc line 0: the time 2020-02-23T13:00Z is outside the file's, from 2020-02-22T00:00Z to 2020-02-22T18:00Z\n"
+    );
+}
+
+#[test]
+fn sim_flies_every_registered_wind_and_gravity_by_name() {
+    for (flag, value) in [
+        ("--wind", "power_law:reference_speed_m_s=4,from_deg=270"),
+        ("--wind", "log_law:reference_speed_m_s=4,from_deg=270"),
+        ("--wind", "constant:speed_m_s=3,from_deg=90"),
+        ("--gravity", "constant:g_m_s2=9.81"),
+        ("--gravity", "vertical_taylor"),
+        ("--atmosphere", "ussa1976"),
+    ] {
+        let output = hpr(&["sim", flag, value]);
+        assert!(output.status.success(), "{flag} {value}: {}", String::from_utf8_lossy(&output.stderr));
+        let text = String::from_utf8_lossy(&output.stdout);
+        let name = value.split(':').next().unwrap();
+        assert!(text.contains(name), "{flag} {value}: {text}");
+    }
+    let unknown = hpr(&["sim", "--gravity", "constant:g=9.81"]);
+    assert_eq!(
+        String::from_utf8_lossy(&unknown.stderr),
+        "error: the gravity `constant` has no parameter `g`; its parameters are: g_m_s2\n"
+    );
+}

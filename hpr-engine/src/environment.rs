@@ -17,12 +17,12 @@
 use std::fmt;
 use std::sync::Arc;
 
-use hpr_api::{build_model, require_finite, AnyModel, Atmosphere, Gravity, HprError, ModelKind, Result, Site, Wind};
+use hpr_api::{
+    build_model, registry, require_finite, AnyModel, Atmosphere, Gravity, HprError, ModelKind, Result, Site, Wind,
+};
+use hpr_models::atmosphere::ProfileAtmosphere;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
-
-/// The three gravity models a flight can choose by name (`physics.md` §2).
-pub const GRAVITY_NAMES: [&str; 3] = ["ellipsoidal", "vertical", "vertical_taylor"];
 
 /// A launch site with its atmosphere, wind and gravity.
 #[derive(Clone)]
@@ -33,6 +33,7 @@ pub struct Environment {
     gravity: Arc<dyn Gravity>,
     gravity_name: String,
     wind_description: String,
+    atmosphere_description: String,
 }
 
 impl fmt::Debug for Environment {
@@ -63,6 +64,7 @@ impl Environment {
             gravity,
             gravity_name: "ellipsoidal".into(),
             wind_description: "calm".into(),
+            atmosphere_description: "ussa1976".into(),
         })
     }
 
@@ -82,6 +84,7 @@ impl Environment {
             gravity,
             gravity_name: "a model given by value".into(),
             wind_description: "a model given by value".into(),
+            atmosphere_description: "a model given by value".into(),
         })
     }
 
@@ -102,19 +105,57 @@ impl Environment {
         self
     }
 
-    /// The same site with the gravity model named `name`: `ellipsoidal`, `vertical` or
-    /// `vertical_taylor` (any case, a space or hyphen for the underscore).
-    pub fn with_gravity(mut self, name: &str) -> Result<Self> {
+    /// The same site with the gravity model named `name` with its defaults: `ellipsoidal`,
+    /// `vertical`, `vertical_taylor` or `constant` (9.806 65 m/s²), or any other registered one
+    /// (any case, a space or hyphen for the underscore).
+    pub fn with_gravity(self, name: &str) -> Result<Self> {
         let normalised = name.trim().to_lowercase().replace([' ', '-'], "_");
-        if !GRAVITY_NAMES.contains(&normalised.as_str()) {
-            return Err(HprError::invalid(format!(
-                "gravity must be one of {}, got `{name}`",
-                GRAVITY_NAMES.join(", ")
-            )));
+        let names = model_names(ModelKind::Gravity);
+        if !names.contains(&normalised.as_str()) {
+            return Err(HprError::invalid(format!("gravity must be one of {}, got `{name}`", names.join(", "))));
         }
-        self.gravity = gravity_named(&normalised)?;
-        self.gravity_name = normalised;
+        self.with_gravity_named(&normalised, json!({}))
+    }
+
+    /// The same site with the registered gravity model `name` built from `parameters` (its JSON
+    /// form without the `"model"` field, as `hpr models` lists its parameters).
+    pub fn with_gravity_named(mut self, name: &str, parameters: serde_json::Value) -> Result<Self> {
+        self.gravity = match build_model(ModelKind::Gravity, name, parameters.clone())? {
+            AnyModel::Gravity(model) => model,
+            other => return Err(wrong_kind(other.kind(), "gravity", name)),
+        };
+        self.gravity_name = describe_named(name, &parameters);
         Ok(self)
+    }
+
+    /// The same site with the registered wind model `name` built from `parameters`.
+    pub fn with_wind_named(mut self, name: &str, parameters: serde_json::Value) -> Result<Self> {
+        self.wind = match build_model(ModelKind::Wind, name, parameters.clone())? {
+            AnyModel::Wind(model) => model,
+            other => return Err(wrong_kind(other.kind(), "wind", name)),
+        };
+        self.wind_description = describe_named(name, &parameters);
+        Ok(self)
+    }
+
+    /// The same site with the registered atmosphere `name` built from `parameters`.
+    pub fn with_atmosphere_named(mut self, name: &str, parameters: serde_json::Value) -> Result<Self> {
+        self.atmosphere = match build_model(ModelKind::Atmosphere, name, parameters.clone())? {
+            AnyModel::Atmosphere(model) => model,
+            other => return Err(wrong_kind(other.kind(), "atmosphere", name)),
+        };
+        self.atmosphere_description = describe_named(name, &parameters);
+        Ok(self)
+    }
+
+    /// The same site in the day's air of a weather profile: its atmosphere, and its wind in place
+    /// of the site's (a sounding's, a reanalysis's or a forecast's, read by `hpr-formats`).
+    pub fn with_profile(mut self, profile: ProfileAtmosphere) -> Self {
+        self.atmosphere_description = format!("profile ({})", profile.describe());
+        self.wind_description = format!("profile ({} levels of the same file)", profile.levels().len());
+        self.wind = Arc::new(profile.wind());
+        self.atmosphere = Arc::new(profile);
+        self
     }
 
     /// The same site with a gravity model given as a value.
@@ -127,6 +168,7 @@ impl Environment {
     /// The same site with an atmosphere given as a value.
     pub fn with_atmosphere_model(mut self, atmosphere: Arc<dyn Atmosphere>) -> Self {
         self.atmosphere = atmosphere;
+        self.atmosphere_description = "a model given by value".into();
         self
     }
 
@@ -159,6 +201,29 @@ impl Environment {
     pub fn wind_description(&self) -> &str {
         &self.wind_description
     }
+
+    /// The atmosphere in words (`ussa1976`, or a profile's file, time, site and levels).
+    pub fn atmosphere_description(&self) -> &str {
+        &self.atmosphere_description
+    }
+}
+
+/// The registered names of `kind`, sorted.
+fn model_names(kind: ModelKind) -> Vec<&'static str> {
+    hpr_models::link();
+    registry().into_iter().filter(|d| d.kind == kind).map(|d| d.name).collect()
+}
+
+/// `name`, with its parameters when it has any (`power_law {"reference_speed_m_s":4,...}`).
+fn describe_named(name: &str, parameters: &serde_json::Value) -> String {
+    match parameters.as_object() {
+        Some(fields) if !fields.is_empty() => format!("{name} {parameters}"),
+        _ => name.to_string(),
+    }
+}
+
+fn wrong_kind(kind: ModelKind, wanted: &str, name: &str) -> HprError {
+    HprError::Model(format!("the registry gave a {kind} model for the {wanted} `{name}`"))
 }
 
 /// The environment as JSON: the site, each model by its registry name with its parameters, and
@@ -172,6 +237,13 @@ struct EnvironmentJson {
     gravity: Arc<dyn Gravity>,
     gravity_name: String,
     wind_description: String,
+    /// Absent from the JSON of an environment written before the words were kept.
+    #[serde(default = "atmosphere_read_from_json")]
+    atmosphere_description: String,
+}
+
+fn atmosphere_read_from_json() -> String {
+    "an atmosphere read from JSON".into()
 }
 
 impl Environment {
@@ -185,6 +257,7 @@ impl Environment {
             gravity: Arc::clone(&self.gravity),
             gravity_name: self.gravity_name.clone(),
             wind_description: self.wind_description.clone(),
+            atmosphere_description: self.atmosphere_description.clone(),
         };
         serde_json::to_string(&json)
             .map_err(|error| HprError::Model(format!("an environment would not serialize: {error}")))
@@ -206,6 +279,7 @@ impl Environment {
             gravity: json.gravity,
             gravity_name: json.gravity_name,
             wind_description: json.wind_description,
+            atmosphere_description: json.atmosphere_description,
         })
     }
 }

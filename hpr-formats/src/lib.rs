@@ -18,3 +18,4 @@ pub mod from_file;
 pub mod motor_file;
 pub mod ork;
 pub mod rse;
+pub mod weather;

@@ -30,10 +30,18 @@ use crate::pickling::reduce_to;
 ///         ``"log_law"``, ``"layers"``, ``"constant"``), with its parameters in
 ///         ``wind_parameters``, as the registry lists them with their units.
 ///     wind_parameters: the built-in wind's parameters, a dictionary.
+///     weather: a weather file to fly the day's air and wind from (a path): an ERA5 or GFS
+///         netCDF file on pressure levels, netCDF-3 or netCDF-4, read at the site (bilinear
+///         between the grid points around it) and ``time``. Its wind replaces the calm default;
+///         a wind given as well (``wind_speed_m_s``, ``wind=``, ``wind_model=``) replaces it.
+///     time: the launch time in the weather file, ISO 8601 in UTC (``"2020-02-22T13:00Z"``);
+///         between two of the file's times the air is interpolated linearly.
+///     ensemble_member: the member of a weather file that holds several (0, 1, ...).
 ///
 /// Raises:
 ///     HprError: a value out of range, an unknown gravity model, a wind function that can't
-///         be called, or one given beside ``wind_speed_m_s`` or ``wind_from_deg``.
+///         be called, or one given beside ``wind_speed_m_s`` or ``wind_from_deg``; a weather
+///         file that can't be read, a time outside it or a site outside its grid.
 #[pyclass(name = "Environment", module = "hpr", frozen)]
 #[derive(Debug, Clone)]
 pub struct PyEnvironment {
@@ -72,7 +80,7 @@ impl PyEnvironment {
 #[pymethods]
 impl PyEnvironment {
     #[new]
-    #[pyo3(signature = (latitude_deg, longitude_deg, elevation_m, wind_speed_m_s=None, wind_from_deg=None, gravity="ellipsoidal", wind=None, *, wind_model=None, wind_parameters=None))]
+    #[pyo3(signature = (latitude_deg, longitude_deg, elevation_m, wind_speed_m_s=None, wind_from_deg=None, gravity="ellipsoidal", wind=None, *, wind_model=None, wind_parameters=None, weather=None, time=None, ensemble_member=None))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         latitude_deg: f64,
@@ -84,8 +92,23 @@ impl PyEnvironment {
         wind: Option<&Bound<'_, PyAny>>,
         wind_model: Option<&str>,
         wind_parameters: Option<&Bound<'_, PyDict>>,
+        weather: Option<std::path::PathBuf>,
+        time: Option<&str>,
+        ensemble_member: Option<usize>,
     ) -> PyResult<Self> {
         let mut inner = Environment::new(latitude_deg, longitude_deg, elevation_m).py()?.with_gravity(gravity).py()?;
+        match weather {
+            Some(path) => {
+                let profile =
+                    hpr_formats::weather::read_profile(&path, latitude_deg, longitude_deg, time, ensemble_member)
+                        .py()?;
+                inner = inner.with_profile(profile);
+            }
+            None if time.is_some() || ensemble_member.is_some() => {
+                return Err(hpr_error("time and ensemble_member pick from a weather file, and no weather= was given"));
+            }
+            None => {}
+        }
         if let Some(name) = wind_model {
             if wind.is_some() || wind_speed_m_s.is_some() || wind_from_deg.is_some() {
                 return Err(hpr_error(
@@ -147,6 +170,19 @@ impl PyEnvironment {
         self.inner.gravity_name().to_owned()
     }
 
+    /// The atmosphere in words: ``"ussa1976"``, or a weather profile's file, time, site and
+    /// levels.
+    #[getter]
+    fn atmosphere(&self) -> String {
+        self.inner.atmosphere_description().to_owned()
+    }
+
+    /// The wind in words (``"calm"``, ``"5 m/s from 270°"``, a weather profile's).
+    #[getter]
+    fn wind_description(&self) -> String {
+        self.inner.wind_description().to_owned()
+    }
+
     /// The air at a height above sea level (not above the site), m, from the environment's
     /// atmosphere: a dictionary of ``temperature_k`` (K), ``pressure_pa`` (Pa),
     /// ``density_kg_m3`` (kg/m³), ``speed_of_sound_m_s`` (m/s) and ``viscosity_pa_s`` (Pa·s).
@@ -202,10 +238,11 @@ impl PyEnvironment {
     fn __repr__(&self) -> String {
         let site = self.inner.site();
         format!(
-            "Environment({}, {}, {}, wind {}, gravity {})",
+            "Environment({}, {}, {}, air {}, wind {}, gravity {})",
             site.latitude_deg,
             site.longitude_deg,
             site.elevation_m,
+            self.inner.atmosphere_description(),
             self.inner.wind_description(),
             self.inner.gravity_name()
         )

@@ -35,7 +35,7 @@ def test_gravity_is_named_in_any_case(name):
 
 
 def test_an_unknown_gravity_is_refused_with_the_choices():
-    with pytest.raises(hpr.HprError, match="gravity must be one of ellipsoidal, vertical, vertical_taylor, got `flat`"):
+    with pytest.raises(hpr.HprError, match="gravity must be one of constant, ellipsoidal, vertical, vertical_taylor, got `flat`"):
         hpr.Environment(0.0, 0.0, 0.0, gravity="flat")
 
 

@@ -2,6 +2,7 @@
 
 pub mod convert;
 pub mod mc;
+pub mod model_flag;
 pub mod models;
 pub mod motor_table;
 pub mod motors;

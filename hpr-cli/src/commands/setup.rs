@@ -9,13 +9,16 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use hpr_api::{Drag, HprError, Result};
+use hpr_api::{Drag, HprError, ModelKind, Result};
 use hpr_engine::environment::Environment;
 use hpr_engine::flight::FlightOptions;
 use hpr_engine::rocket::Rocket;
 use hpr_formats::example;
 use hpr_formats::from_file::{motor_from_name_or_file, rocket_from_file, FromFileOptions};
+use hpr_formats::weather::read_profile;
 use hpr_models::drag::{ConstantDrag, DragTable};
+
+use super::model_flag::parse_model_flag;
 
 /// The rail length a design file flies from when it stores none and no flag gives one, m.
 pub const DEFAULT_RAIL_LENGTH_M: f64 = 1.5;
@@ -53,15 +56,32 @@ pub struct SetupArgs {
     /// The rail's heading, degrees clockwise from north.
     #[arg(long, allow_negative_numbers = true)]
     pub heading: Option<f64>,
-    /// Wind speed at every height, m/s.
-    #[arg(long)]
-    pub wind: Option<f64>,
-    /// Where the wind blows from, degrees clockwise from north.
+    /// The wind: a speed at every height, m/s (with --wind-from), or a wind model by name with
+    /// its parameters, NAME or NAME:KEY=VALUE,KEY=VALUE (`power_law:reference_speed_m_s=4,from_deg=270`;
+    /// `hpr models` lists every model's parameters).
+    #[arg(long, value_name = "SPEED|NAME[:KEY=VALUE,...]", allow_negative_numbers = true)]
+    pub wind: Option<String>,
+    /// Where the wind blows from, degrees clockwise from north (with a --wind speed).
     #[arg(long = "wind-from", allow_negative_numbers = true)]
     pub wind_from: Option<f64>,
-    /// Gravity: ellipsoidal, vertical or vertical_taylor (RocketPy's).
-    #[arg(long, default_value = "ellipsoidal")]
+    /// Gravity by name with its parameters, NAME[:KEY=VALUE,...]: ellipsoidal (the default),
+    /// vertical, vertical_taylor (RocketPy's), constant (`constant:g_m_s2=9.81`), ...
+    #[arg(long, value_name = "NAME[:KEY=VALUE,...]", default_value = "ellipsoidal")]
     pub gravity: String,
+    /// The atmosphere by name with its parameters, NAME[:KEY=VALUE,...]; ussa1976 by default.
+    #[arg(long, value_name = "NAME[:KEY=VALUE,...]")]
+    pub atmosphere: Option<String>,
+    /// A weather file to fly the day's air and wind from: an ERA5 or GFS netCDF file on
+    /// pressure levels (netCDF-3 or netCDF-4), read at the site (bilinear) and --time.
+    #[arg(long, value_name = "FILE")]
+    pub weather: Option<PathBuf>,
+    /// The launch time in the weather file, ISO 8601 in UTC (`2020-02-22T13:00Z`); between two
+    /// of the file's times the air is interpolated linearly.
+    #[arg(long, value_name = "ISO-8601")]
+    pub time: Option<String>,
+    /// The ensemble member of a weather file that holds several (0, 1, ...).
+    #[arg(long = "ensemble-member", value_name = "N")]
+    pub ensemble_member: Option<usize>,
     /// A drag table (RocketPy's two-column CSV: Mach, C_D) that replaces the rocket's own C_D0.
     #[arg(long = "drag-csv")]
     pub drag_csv: Option<PathBuf>,
@@ -111,19 +131,59 @@ impl SetupArgs {
         }
         let launch = launch.unwrap_or_default();
         let pick = |flag: Option<f64>, stored: Option<f64>, default: f64| flag.or(stored).unwrap_or(default);
+        let gravity = parse_model_flag(ModelKind::Gravity, &self.gravity)?;
         let environment = Environment::new(
             pick(self.latitude, launch.latitude_deg, defaults.latitude_deg),
             pick(self.longitude, launch.longitude_deg, defaults.longitude_deg),
             pick(self.elevation, launch.elevation_m, defaults.elevation_m),
         )?
-        .with_gravity(&self.gravity)?;
-        if self.wind_from.is_some() && self.wind.is_none() && launch.wind_speed_m_s.is_none() && self.file.is_some() {
+        .with_gravity_named(&gravity.name, gravity.parameters)?;
+        // A number is a speed (the constant wind); anything else names a model.
+        let (wind_speed_m_s, wind_model) = match self.wind.as_deref().map(str::trim) {
+            None => (None, None),
+            Some(text) => match text.parse::<f64>() {
+                Ok(speed_m_s) => (Some(speed_m_s), None),
+                Err(_) => (None, Some(parse_model_flag(ModelKind::Wind, text)?)),
+            },
+        };
+        if self.wind_from.is_some() && wind_model.is_some() {
+            return Err(HprError::invalid(
+                "--wind-from goes with a --wind speed; a wind model takes its from_deg as a parameter",
+            ));
+        }
+        if self.wind_from.is_some()
+            && wind_speed_m_s.is_none()
+            && launch.wind_speed_m_s.is_none()
+            && self.file.is_some()
+        {
             return Err(HprError::invalid("--wind-from needs a --wind speed, got none"));
         }
-        let environment = environment.with_constant_wind(
-            pick(self.wind, launch.wind_speed_m_s, defaults.wind_speed_m_s),
+        let mut environment = environment.with_constant_wind(
+            pick(wind_speed_m_s, launch.wind_speed_m_s, defaults.wind_speed_m_s),
             pick(self.wind_from, launch.wind_from_deg, defaults.wind_from_deg),
         )?;
+        if let Some(weather) = &self.weather {
+            let site = environment.site();
+            let profile = read_profile(
+                weather,
+                site.latitude_deg,
+                site.longitude_deg,
+                self.time.as_deref(),
+                self.ensemble_member,
+            )?;
+            environment = environment.with_profile(profile);
+        } else if self.time.is_some() || self.ensemble_member.is_some() {
+            return Err(HprError::invalid(
+                "--time and --ensemble-member pick from a --weather file, and none was given",
+            ));
+        }
+        if let Some(text) = &self.atmosphere {
+            let atmosphere = parse_model_flag(ModelKind::Atmosphere, text)?;
+            environment = environment.with_atmosphere_named(&atmosphere.name, atmosphere.parameters)?;
+        }
+        if let Some(wind) = wind_model {
+            environment = environment.with_wind_named(&wind.name, wind.parameters)?;
+        }
         let drag = match self.drag_table()? {
             Some(table) => Some(table),
             None => file_drag,

@@ -147,6 +147,7 @@ fn summary_text(
         environment.wind_description(),
         environment.gravity_name()
     );
+    let _ = writeln!(out, "air {}", environment.atmosphere_description());
     let _ = writeln!(
         out,
         "rail {rail_length_m} m at {}° toward {}°{}",
@@ -274,7 +275,10 @@ mod tests {
         let windy: serde_json::Value = serde_json::from_str(&execute(&args(&["--json"])).unwrap()).unwrap();
         assert_ne!(calm["summary"]["landing"]["east_m"], windy["summary"]["landing"]["east_m"]);
         let error = execute(&args(&["--gravity", "flat"])).unwrap_err();
-        assert_eq!(error.to_string(), "gravity must be one of ellipsoidal, vertical, vertical_taylor, got `flat`");
+        assert_eq!(
+            error.to_string(),
+            "no gravity model named `flat`; the gravity models are: constant, ellipsoidal, vertical, vertical_taylor"
+        );
         let error = execute(&args(&["--export", "out.txt"])).unwrap_err();
         assert!(
             error.to_string().starts_with("--export writes a .csv recording or a .json record, got a `.txt` file name"),

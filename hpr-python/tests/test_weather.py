@@ -1,0 +1,57 @@
+"""The day's air from a weather file: hpr.Environment(..., weather=, time=, ensemble_member=)."""
+
+import pathlib
+
+import pytest
+
+import hpr
+from conftest import REPOSITORY, first_rocket
+
+WEATHER = REPOSITORY.parent / "shared" / "data" / "rocketpy" / "data" / "weather"
+BELLA_LUI = WEATHER / "bella_lui_weather_data_ERA5.nc"
+
+
+def bella_lui(**extra):
+    if not BELLA_LUI.exists():
+        pytest.skip(f"{BELLA_LUI} is absent: the shared data isn't beside the repository")
+    return hpr.Environment(47.213476, 9.003336, 407.0, weather=BELLA_LUI, time="2020-02-22T13:00Z", **extra)
+
+
+def test_an_era5_day_flies_and_says_its_air_shared_data():
+    site = bella_lui()
+    assert site.atmosphere.startswith("profile (bella_lui_weather_data_ERA5.nc at 2020-02-22T13:00Z")
+    assert "14 levels" in site.atmosphere
+    # Between its levels the air is the file's, not the standard's.
+    standard = hpr.Environment(47.213476, 9.003336, 407.0)
+    day = site.air(1000.0)
+    assert day["temperature_k"] != pytest.approx(standard.air(1000.0)["temperature_k"], abs=0.5)
+    assert 85_000.0 < day["pressure_pa"] < 95_000.0
+    flight = hpr.Flight(first_rocket(), site, 1.8)
+    assert flight.apogee_m > 500.0
+    # The same flight as the command flies from the same file.
+    assert flight.apogee_m != hpr.Flight(first_rocket(), standard, 1.8).apogee_m
+
+
+def test_weather_errors_name_the_file_and_what_was_expected_shared_data():
+    if not BELLA_LUI.exists():
+        pytest.skip(f"{BELLA_LUI} is absent: the shared data isn't beside the repository")
+    with pytest.raises(hpr.HprError, match=r"the time 2021-01-01T00:00Z is outside the file's, from 2020-02-22T00:00Z to 2020-02-22T18:00Z"):
+        hpr.Environment(47.2, 9.0, 407.0, weather=BELLA_LUI, time="2021-01-01T00:00Z")
+    with pytest.raises(hpr.HprError, match=r"latitude 40.0° is outside the file's grid, from 48° to 46°"):
+        hpr.Environment(40.0, 9.0, 407.0, weather=BELLA_LUI, time="2020-02-22T13:00Z")
+    with pytest.raises(hpr.HprError, match="give the launch time"):
+        hpr.Environment(47.2, 9.0, 407.0, weather=BELLA_LUI)
+    with pytest.raises(hpr.HprError, match="ensemble member 3 asked for, but the file holds 1"):
+        bella_lui(ensemble_member=3)
+
+
+def test_time_without_weather_is_refused():
+    with pytest.raises(hpr.HprError, match="time and ensemble_member pick from a weather file"):
+        hpr.Environment(0.0, 0.0, 0.0, time="2020-02-22T13:00Z")
+
+
+def test_a_file_that_is_not_weather_is_refused(tmp_path: pathlib.Path):
+    path = tmp_path / "notes.nc"
+    path.write_text("not netCDF")
+    with pytest.raises(hpr.HprError, match="notes.nc line 0: expected a netCDF weather file"):
+        hpr.Environment(0.0, 0.0, 0.0, weather=path, time="2020-02-22T13:00Z")

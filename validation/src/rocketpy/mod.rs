@@ -124,6 +124,12 @@ impl Reference {
         Ok(Self { variant: variant.to_string(), json: read_json(&reference_path(variant))? })
     }
 
+    /// Reads `reference/weather-<day>.json`, a launch day of a weather file (`weather.py`).
+    pub fn load_weather_day(day: &str) -> Result<Self> {
+        let path = validation_dir().join(format!("rocketpy/reference/weather-{day}.json"));
+        Ok(Self { variant: day.to_string(), json: read_json(&path)? })
+    }
+
     /// RocketPy's value of each of the 14 metrics.
     pub fn metrics(&self) -> Result<BTreeMap<String, f64>> {
         METRICS.iter().map(|name| Ok((name.to_string(), number(&self.json["metrics"], name)?))).collect()
@@ -183,6 +189,16 @@ pub fn fly_as(reference: &Reference, equations: Equations) -> Result<HprFlight> 
 /// hpr's flight of a reference's inputs, with its flight options changed by `adjust` (to see
 /// what a setting does to the comparison).
 pub fn fly_with(reference: &Reference, adjust: impl FnOnce(&mut FlightOptions)) -> Result<HprFlight> {
+    fly_in(reference, Ok, adjust)
+}
+
+/// hpr's flight of a reference's inputs in the environment `environment_of` makes of the
+/// reference's site (a weather file's day, say), with its flight options changed by `adjust`.
+pub fn fly_in(
+    reference: &Reference,
+    environment_of: impl FnOnce(Environment) -> Result<Environment>,
+    adjust: impl FnOnce(&mut FlightOptions),
+) -> Result<HprFlight> {
     hpr_models::link();
     let design = std::fs::read_to_string(design_path()).map_err(|error| HprError::io(design_path(), &error))?;
     let mut rocket = Rocket::from_json(&design)?;
@@ -232,7 +248,7 @@ pub fn fly_with(reference: &Reference, adjust: impl FnOnce(&mut FlightOptions)) 
     let speed = east.hypot(north);
     // The wind's from-direction, clockwise from north: the opposite of where the air goes.
     let from_deg = if speed > 0.0 { (-east).atan2(-north).to_degrees().rem_euclid(360.0) } else { 0.0 };
-    let environment = environment.with_constant_wind(speed, from_deg)?;
+    let environment = environment_of(environment.with_constant_wind(speed, from_deg)?)?;
     let mut options = FlightOptions {
         inclination_deg,
         heading_deg: reference.input("rail.heading_deg")?,

@@ -55,3 +55,23 @@ def test_a_file_that_is_not_weather_is_refused(tmp_path: pathlib.Path):
     path.write_text("not netCDF")
     with pytest.raises(hpr.HprError, match="notes.nc line 0: expected a netCDF weather file"):
         hpr.Environment(0.0, 0.0, 0.0, weather=path, time="2020-02-22T13:00Z")
+
+
+def test_the_weather_chapters_example_prints_what_it_printed_shared_data(monkeypatch):
+    """docs/src/weather.md includes tests/book/weather_day.py and what it printed (weather_day.out);
+    HPR_RECORD_BOOK=1 records it again."""
+    import contextlib
+    import io
+    import os
+
+    if not BELLA_LUI.exists():
+        pytest.skip(f"{BELLA_LUI} is absent: the shared data isn't beside the repository")
+    monkeypatch.chdir(REPOSITORY)
+    book = REPOSITORY / "hpr-python" / "tests" / "book"
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        exec(compile((book / "weather_day.py").read_text(), str(book / "weather_day.py"), "exec"), {"__name__": "__book__"})
+    expected = book / "weather_day.out"
+    if os.environ.get("HPR_RECORD_BOOK") == "1":
+        expected.write_text(out.getvalue())
+    assert out.getvalue() == expected.read_text()

@@ -37,7 +37,7 @@ def test_weather_errors_name_the_file_and_what_was_expected_shared_data():
         pytest.skip(f"{BELLA_LUI} is absent: the shared data isn't beside the repository")
     with pytest.raises(hpr.HprError, match=r"the time 2021-01-01T00:00Z is outside the file's, from 2020-02-22T00:00Z to 2020-02-22T18:00Z"):
         hpr.Environment(47.2, 9.0, 407.0, weather=BELLA_LUI, time="2021-01-01T00:00Z")
-    with pytest.raises(hpr.HprError, match=r"latitude 40.0° is outside the file's grid, from 48° to 46°"):
+    with pytest.raises(hpr.HprError, match=r"latitude 40° is outside the file's grid, from 48° to 46°"):
         hpr.Environment(40.0, 9.0, 407.0, weather=BELLA_LUI, time="2020-02-22T13:00Z")
     with pytest.raises(hpr.HprError, match="give the launch time"):
         hpr.Environment(47.2, 9.0, 407.0, weather=BELLA_LUI)

@@ -274,6 +274,13 @@ impl Atmosphere for ProfileAtmosphere {
     fn air(&self, context: &AtmosphereContext) -> Result<AirState> {
         self.air_at(context.height_m)
     }
+
+    /// No: temperature and wind are linear between levels a few hundred metres apart, so the
+    /// air's slope kinks at every level, which an interpolation across tens of metres would
+    /// blur; asked exactly, a call is one search of the levels and one exponential.
+    fn may_be_interpolated(&self) -> bool {
+        false
+    }
 }
 
 #[cfg(test)]

@@ -211,7 +211,7 @@ B2-P 24 95 P .012 .030 hpr
         let error = read("A1 18 70 3 0.02 0.015 hpr\n0.1 4\n0.2 0\n", "m.eng").unwrap_err().to_string();
         assert_eq!(
             error,
-            "m.eng line 1: motor `A1`: a motor's propellant mass must be less than its loaded mass, got 0.02 kg of propellant in 0.015 kg"
+            "m.eng line 1: motor `A1`: a motor's propellant mass must be at most its loaded mass, got 0.02 kg of propellant in 0.015 kg"
         );
         let error = read("; nothing here\n", "empty.eng").unwrap_err().to_string();
         assert_eq!(error, "empty.eng line 1: expected a motor header line, found none");

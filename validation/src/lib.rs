@@ -5,4 +5,5 @@
 //!   writes the table to `reports/rocketpy.md`.
 
 pub mod conformance;
+pub mod real_flights;
 pub mod rocketpy;

@@ -89,9 +89,11 @@ impl ThrustCurveMotor {
         require_positive("a motor's length_m", spec.length_m, "m")?;
         require_positive("a motor's propellant_mass_kg", spec.propellant_mass_kg, "kg")?;
         require_positive("a motor's total_mass_kg", spec.total_mass_kg, "kg")?;
-        if spec.propellant_mass_kg >= spec.total_mass_kg {
+        // A motor may be all propellant: a team's motor whose casing is counted in the airframe's
+        // mass (RocketPy's examples give such motors a dry mass of zero).
+        if spec.propellant_mass_kg > spec.total_mass_kg {
             return Err(HprError::invalid(format!(
-                "a motor's propellant mass must be less than its loaded mass, got {} kg of propellant in {} kg",
+                "a motor's propellant mass must be at most its loaded mass, got {} kg of propellant in {} kg",
                 spec.propellant_mass_kg, spec.total_mass_kg
             )));
         }
@@ -583,7 +585,7 @@ mod tests {
         let error = ThrustCurveMotor::new(spec).unwrap_err().to_string();
         assert_eq!(
             error,
-            "a motor's propellant mass must be less than its loaded mass, got 6 kg of propellant in 5.231 kg"
+            "a motor's propellant mass must be at most its loaded mass, got 6 kg of propellant in 5.231 kg"
         );
 
         let mut spec = m1670_spec();
@@ -599,6 +601,16 @@ mod tests {
         spec.diameter_m = 0.0;
         let error = ThrustCurveMotor::new(spec).unwrap_err().to_string();
         assert_eq!(error, "a motor's diameter_m must be a finite number above zero, got 0 m");
+    }
+
+    #[test]
+    fn a_motor_may_be_all_propellant() {
+        let mut spec = m1670_spec();
+        spec.total_mass_kg = spec.propellant_mass_kg;
+        let motor = ThrustCurveMotor::new(spec).unwrap();
+        let empty = motor.mass_model().properties(0.0);
+        assert_eq!(empty.mass_kg, 0.0);
+        assert_eq!(empty.inertia_transverse_kg_m2, 0.0);
     }
 
     #[test]
@@ -627,7 +639,7 @@ mod tests {
         json["total_mass_kg"] = serde_json::json!(1.0);
         json["model"] = serde_json::json!("thrust_curve");
         let error = serde_json::from_value::<Box<dyn Motor>>(json).unwrap_err().to_string();
-        assert!(error.contains("propellant mass must be less than its loaded mass"), "{error}");
+        assert!(error.contains("propellant mass must be at most its loaded mass"), "{error}");
     }
 
     #[test]

@@ -1,0 +1,261 @@
+//! `reports/real-flights.md`: the suite's flights against the measured apogees, the logs and
+//! RocketPy, and hpr's drag against the teams' curves term by term.
+
+use std::fmt::Write;
+
+use hpr_api::Result;
+use serde_json::Value;
+
+use super::log::{compare, FlightLog};
+use super::rocket::build;
+use super::spec::{RocketSpec, Suite};
+use super::{fly, rocketpy_reference, team_drag, DragChoice, Setup};
+
+/// The same-inputs bound on the apogee, as a fraction of RocketPy's.
+pub const SAME_INPUTS_APOGEE_BOUND: f64 = 0.005;
+/// The same-inputs bound on the static margin, calibres.
+pub const SAME_INPUTS_MARGIN_BOUND_CAL: f64 = 0.05;
+
+/// One rocket's numbers.
+#[derive(Debug, Clone)]
+pub struct RocketRow {
+    /// The rocket's name.
+    pub name: String,
+    /// Measured apogee, m.
+    pub measured_m: f64,
+    /// hpr's apogee with its own drag, and with the team's, m.
+    pub own_m: f64,
+    /// With the team's curve.
+    pub team_m: f64,
+    /// RocketPy's with the team's curve, when recorded.
+    pub rocketpy_m: Option<f64>,
+    /// hpr with RocketPy's inputs and conventions (the team's curve), m.
+    pub same_inputs_m: f64,
+    /// Static margins at launch, hpr and RocketPy, calibres.
+    pub margin_cal: f64,
+    /// RocketPy's.
+    pub rocketpy_margin_cal: Option<f64>,
+    /// Times to apogee: the log's (when there is one), hpr own, hpr team, s.
+    pub log_apogee_time_s: Option<f64>,
+    /// hpr own drag's.
+    pub own_apogee_time_s: f64,
+    /// hpr team drag's.
+    pub team_apogee_time_s: f64,
+    /// Top speeds, m/s: own, team, RocketPy.
+    pub own_speed_m_s: f64,
+    /// With the team's curve.
+    pub team_speed_m_s: f64,
+    /// RocketPy's.
+    pub rocketpy_speed_m_s: Option<f64>,
+    /// Altitude RMS against the log, m: own, team.
+    pub own_rms_m: Option<f64>,
+    /// With the team's curve.
+    pub team_rms_m: Option<f64>,
+    /// The top Mach number with hpr's own drag.
+    pub own_max_mach: f64,
+    /// hpr's C_D0 breakdown against the team's curve, coasting, at Mach 0.3 and at top Mach.
+    pub drag_rows: Vec<DragRow>,
+}
+
+/// hpr's C_D0 and its terms at one Mach number, against the team's curve.
+#[derive(Debug, Clone, Copy)]
+pub struct DragRow {
+    /// Mach number.
+    pub mach: f64,
+    /// Thrusting or coasting.
+    pub thrusting: bool,
+    /// The team's C_D there.
+    pub team: f64,
+    /// hpr's terms.
+    pub hpr: hpr_engine::aero::drag::DragBreakdown,
+}
+
+fn error_pct(value: f64, measured: f64) -> f64 {
+    100.0 * (value - measured) / measured
+}
+
+/// Works out one rocket's row.
+pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<RocketRow> {
+    let rocket = build(spec)?;
+    let own = fly(spec, &rocket, DragChoice::Own, Setup::Hpr)?;
+    let team = fly(spec, &rocket, DragChoice::Team, Setup::Hpr)?;
+    let same = fly(spec, &rocket, DragChoice::Team, Setup::AsRocketPy)?;
+    let results = reference.map(|r| &r["rockets"][&spec.name]["results"]);
+    let rp = |key: &str| results.and_then(|r| r[key].as_f64());
+    let log = spec.log.as_ref().map(FlightLog::read).transpose()?;
+    let own_log = log.as_ref().and_then(|l| compare(l, &own.ascent));
+    let team_log = log.as_ref().and_then(|l| compare(l, &team.ascent));
+    let table = team_drag(spec)?;
+    let mut drag_rows = Vec::new();
+    for (mach, thrusting) in [(0.3, false), (0.3, true), (own.flight.max_mach(), false)] {
+        let hpr = rocket.drag_breakdown(mach, thrusting)?;
+        drag_rows.push(DragRow { mach, thrusting, team: table.cd0_at(mach, thrusting)?, hpr });
+    }
+    let mut margin_rocket = rocket.clone();
+    margin_rocket.set_body_lift(false);
+    Ok(RocketRow {
+        name: spec.name.clone(),
+        measured_m: spec.measured.apogee_agl_m,
+        own_m: own.apogee_gain_m,
+        team_m: team.apogee_gain_m,
+        rocketpy_m: rp("apogee_agl_m"),
+        same_inputs_m: same.apogee_gain_m,
+        margin_cal: margin_rocket.static_margin_cal(0.0, 0.0)?,
+        rocketpy_margin_cal: rp("static_margin_cal_t0"),
+        log_apogee_time_s: own_log.map(|c| c.log_apogee_time_s),
+        own_apogee_time_s: own.flight.apogee_time_s(),
+        team_apogee_time_s: team.flight.apogee_time_s(),
+        own_speed_m_s: own.flight.max_speed_m_s(),
+        team_speed_m_s: team.flight.max_speed_m_s(),
+        rocketpy_speed_m_s: rp("max_speed_m_s"),
+        own_rms_m: own_log.map(|c| c.altitude_rms_m),
+        team_rms_m: team_log.map(|c| c.altitude_rms_m),
+        own_max_mach: own.flight.max_mach(),
+        drag_rows,
+    })
+}
+
+/// Every rocket's row, in the suite's order.
+pub fn rows() -> Result<(Suite, Vec<RocketRow>)> {
+    let suite = Suite::load()?;
+    let reference = rocketpy_reference().ok();
+    let rows = suite.rockets.iter().map(|spec| rocket_row(spec, reference.as_ref())).collect::<Result<Vec<_>>>()?;
+    Ok((suite, rows))
+}
+
+fn mean_abs(values: impl Iterator<Item = f64>) -> (f64, usize) {
+    let v: Vec<f64> = values.collect();
+    (v.iter().map(|x| x.abs()).sum::<f64>() / v.len().max(1) as f64, v.len())
+}
+
+fn opt(value: Option<f64>, digits: usize) -> String {
+    value.map_or("—".into(), |v| format!("{v:.digits$}"))
+}
+
+/// The mean absolute apogee error with hpr's own drag over the suite, %, and the largest.
+pub fn own_drag_error(rows: &[RocketRow]) -> (f64, f64) {
+    let errors: Vec<f64> = rows.iter().map(|r| error_pct(r.own_m, r.measured_m)).collect();
+    (mean_abs(errors.iter().copied()).0, errors.iter().fold(0.0, |m: f64, e| m.max(e.abs())))
+}
+
+/// The report's Markdown.
+pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "# Real flights\n");
+    let _ = writeln!(
+        out,
+        "Written by `cargo run -p hpr-validation --bin real-flights` from `validation/real-flights/flights.json` (the eight rockets of RocketPy's real-flight notebooks, with their sources and assumptions: `validation/real-flights/README.md`) and RocketPy 1.13's flights of the same inputs (`validation/rocketpy/reference/real-flights.json`, recorded by `validation/rocketpy/real_flights.py`); `validation/tests/real_flights_shared_data.rs` holds it to the code. The thrust curves, the teams' drag curves and the logs are RocketPy's data files (MIT licence).\n"
+    );
+    let _ = writeln!(out, "Every flight here is in the standard atmosphere with no wind (the days' weather waits for hpr's weather readers), so part of each error is the day's air. Apogees are the centre of mass's height gained from the pad, as an altimeter zeroed on the pad reads it.\n");
+    let _ = writeln!(out, "## Apogee against the measured one\n");
+    let _ = writeln!(out, "| rocket | measured (m) | hpr, own drag (m) | error | hpr, team's drag (m) | error | RocketPy, team's drag (m) | error |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let _ = writeln!(
+            out,
+            "| {} | {:.0} | {:.0} | {:+.1}% | {:.0} | {:+.1}% | {} | {} |",
+            r.name,
+            r.measured_m,
+            r.own_m,
+            error_pct(r.own_m, r.measured_m),
+            r.team_m,
+            error_pct(r.team_m, r.measured_m),
+            opt(r.rocketpy_m, 0),
+            r.rocketpy_m.map_or("—".into(), |v| format!("{:+.1}%", error_pct(v, r.measured_m))),
+        );
+    }
+    let (own_mae, own_max) = own_drag_error(rows);
+    let (team_mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.team_m, r.measured_m)));
+    let (rp_mae, rp_n) = mean_abs(rows.iter().filter_map(|r| r.rocketpy_m.map(|v| error_pct(v, r.measured_m))));
+    let _ = writeln!(
+        out,
+        "| **mean absolute error** | | | **{own_mae:.1}%** | | **{team_mae:.1}%** | | **{}** |\n",
+        if rp_n > 0 { format!("{rp_mae:.1}%") } else { "—".into() }
+    );
+    let _ = writeln!(
+        out,
+        "hpr's own drag: mean absolute error {own_mae:.1}% over {} rockets, the largest {own_max:.1}%.\n",
+        rows.len()
+    );
+    let _ = writeln!(out, "## Against the logs\n");
+    let _ = writeln!(out, "Times from ignition; the log's ignition is put where the log and the flight each first pass 10 m. The RMS is of hpr's altitude less the log's over the log's ascent.\n");
+    let _ = writeln!(out, "| rocket | time to apogee, log (s) | hpr own (s) | hpr team (s) | top speed, hpr own (m/s) | hpr team (m/s) | RocketPy (m/s) | altitude RMS, own (m) | team (m) |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let _ = writeln!(
+            out,
+            "| {} | {} | {:.1} | {:.1} | {:.0} | {:.0} | {} | {} | {} |",
+            r.name,
+            opt(r.log_apogee_time_s, 1),
+            r.own_apogee_time_s,
+            r.team_apogee_time_s,
+            r.own_speed_m_s,
+            r.team_speed_m_s,
+            opt(r.rocketpy_speed_m_s, 0),
+            opt(r.own_rms_m, 0),
+            opt(r.team_rms_m, 0),
+        );
+    }
+    let (own_rms, n) = mean_abs(rows.iter().filter_map(|r| r.own_rms_m));
+    let (team_rms, _) = mean_abs(rows.iter().filter_map(|r| r.team_rms_m));
+    let (time_err, _) = mean_abs(rows.iter().filter_map(|r| r.log_apogee_time_s.map(|t| r.own_apogee_time_s - t)));
+    let _ = writeln!(out, "| **mean over the {n} logs** | | mean abs. difference {time_err:.1} s | | | | | **{own_rms:.0}** | **{team_rms:.0}** |\n");
+    let _ = writeln!(out, "## Same inputs as RocketPy\n");
+    let _ = writeln!(out, "hpr flying RocketPy's inputs and conventions: the team's curve, the same mass and motor, no body lift, RocketPy's gravity and rotational equations (RocketPy-Team/RocketPy#1186), the rail left at the forward button. Bounds: apogee within {:.1}%, static margin within {:.2} calibres.\n", 100.0 * SAME_INPUTS_APOGEE_BOUND, SAME_INPUTS_MARGIN_BOUND_CAL);
+    let _ = writeln!(out, "| rocket | RocketPy apogee (m) | hpr (m) | difference | RocketPy margin (cal) | hpr (cal) | difference | within bounds |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let apogee_diff = r.rocketpy_m.map(|v| (r.same_inputs_m - v) / v);
+        let margin_diff = r.rocketpy_margin_cal.map(|v| r.margin_cal - v);
+        let within = match (apogee_diff, margin_diff) {
+            (Some(a), Some(m)) => {
+                if a.abs() <= SAME_INPUTS_APOGEE_BOUND && m.abs() <= SAME_INPUTS_MARGIN_BOUND_CAL {
+                    "yes"
+                } else {
+                    "**no**"
+                }
+            }
+            _ => "—",
+        };
+        let _ = writeln!(
+            out,
+            "| {} | {} | {:.1} | {} | {} | {:.3} | {} | {within} |",
+            r.name,
+            opt(r.rocketpy_m, 1),
+            r.same_inputs_m,
+            apogee_diff.map_or("—".into(), |d| format!("{:+.2}%", 100.0 * d)),
+            opt(r.rocketpy_margin_cal, 3),
+            r.margin_cal,
+            margin_diff.map_or("—".into(), |d| format!("{d:+.3}")),
+        );
+    }
+    let _ = writeln!(out, "\n## hpr's C_D0 against the team's curve\n");
+    let _ = writeln!(out, "hpr's own zero-lift drag of each design in sea-level standard air, term by term, at Mach 0.3 coasting and burning and at the flight's top Mach number coasting, against the team's curve there.\n");
+    let _ = writeln!(out, "| rocket | Mach | motor | team's C_D | hpr's C_D0 | friction | body pressure | fin pressure | base | buttons | hpr − team |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        for d in &r.drag_rows {
+            let h = d.hpr;
+            let _ = writeln!(
+                out,
+                "| {} | {:.2} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:+.0}% |",
+                r.name,
+                d.mach,
+                if d.thrusting { "burning" } else { "off" },
+                d.team,
+                h.total,
+                h.friction,
+                h.body_pressure,
+                h.fin_pressure,
+                h.base,
+                h.protrusions,
+                100.0 * (h.total - d.team) / d.team
+            );
+        }
+    }
+    let _ = writeln!(out, "\n## Assumptions shared by every rocket\n");
+    for a in &suite.common_assumptions {
+        let _ = writeln!(out, "- {a}");
+    }
+    out
+}

@@ -3,8 +3,9 @@
 Each rocket is built as its RocketPy notebook builds it (the notebooks are RocketPy's
 ``docs/examples/*.ipynb``; ``flights.json`` holds their figures, its positions aft of the nose
 tip, so the rockets here use RocketPy's ``nose_to_tail`` coordinates with the origin at the nose
-tip), with the team's drag curve, and flown in the standard atmosphere with no wind, on the
-notebook's rail and site, with RocketPy's default gravity. No parachutes: every number recorded is of the ascent.
+tip), with the team's drag curve, and flown in the day's air of ``real-flights/weather/`` (the
+standard atmosphere where there is none), on the notebook's rail and site, with RocketPy's
+default gravity. No parachutes: every number recorded is of the ascent.
 
 Only RocketPy's public API is called. Run ``python real_flights.py`` inside a virtual
 environment holding ``requirements.txt`` (RocketPy 1.13.0) to rewrite
@@ -158,6 +159,8 @@ def build_rocket(spec):
 
 
 def environment(spec):
+    """The site with the day's air of ``real-flights/weather/<rocket>.json`` as a custom
+    atmosphere (heights above sea level), or the standard atmosphere where there is none."""
     from rocketpy import Environment
 
     launch = spec["launch"]
@@ -168,7 +171,19 @@ def environment(spec):
         longitude=launch["longitude_deg"],
         elevation=launch["elevation_m"],
     )
-    env.set_atmospheric_model(type="standard_atmosphere")
+    weather = FLIGHTS.parent / "weather" / f"{spec['file']}.json"
+    if weather.exists():
+        levels = json.loads(weather.read_text())["levels"]
+        column = lambda key: [(level["height_m"], level[key]) for level in levels]
+        env.set_atmospheric_model(
+            type="custom_atmosphere",
+            pressure=column("pressure_pa"),
+            temperature=column("temperature_k"),
+            wind_u=column("wind_east_m_s"),
+            wind_v=column("wind_north_m_s"),
+        )
+    else:
+        env.set_atmospheric_model(type="standard_atmosphere")
     env.max_expected_height = 8000
     return env
 

@@ -19,6 +19,7 @@ use hpr_api::{HprError, Result};
 use hpr_engine::environment::Environment;
 use hpr_engine::flight::{Flight, FlightOptions, JetDamping, MomentReference, RailExit};
 use hpr_engine::rocket::Rocket;
+use hpr_models::atmosphere::{ProfileAtmosphere, ProfileLevel};
 use hpr_models::drag::{read_drag_curve_csv_any_order, DragCurve, DragTable};
 use serde_json::Value;
 
@@ -64,6 +65,26 @@ pub fn team_drag(spec: &RocketSpec) -> Result<DragTable> {
     DragTable::new(off, on, None)
 }
 
+/// The day's air of `real-flights/weather/<rocket>.json` (written by `real-flights/weather.py`
+/// from the day's ERA5 file or the log's pad readings), when there is one.
+pub fn weather(spec: &RocketSpec) -> Result<Option<ProfileAtmosphere>> {
+    #[derive(serde::Deserialize)]
+    struct WeatherFile {
+        source: String,
+        levels: Vec<ProfileLevel>,
+    }
+    let path = spec::suite_dir().join("weather").join(format!("{}.json", spec.file));
+    if !path.exists() {
+        return Ok(None);
+    }
+    let file: WeatherFile = serde_json::from_str(&read_text(&path)?).map_err(|error| HprError::Parse {
+        file: path.display().to_string(),
+        line: error.line(),
+        message: error.to_string(),
+    })?;
+    Ok(Some(ProfileAtmosphere::new(file.source, file.levels)?))
+}
+
 /// A flight of a suite rocket and what is read off it.
 #[derive(Debug)]
 pub struct SuiteFlight {
@@ -85,12 +106,16 @@ pub enum Setup {
     AsRocketPy,
 }
 
-/// Flies `rocket` (built from `spec`) with the drag chosen, standard air and calm.
+/// Flies `rocket` (built from `spec`) with the drag chosen in the day's air ([`weather`]; the
+/// standard atmosphere and calm where there is none).
 pub fn fly(spec: &RocketSpec, rocket: &Rocket, drag: DragChoice, setup: Setup) -> Result<SuiteFlight> {
     hpr_models::link();
     let mut rocket = rocket.clone();
     let launch = &spec.launch;
     let mut environment = Environment::new(launch.latitude_deg, launch.longitude_deg, launch.elevation_m)?;
+    if let Some(air) = weather(spec)? {
+        environment = environment.with_wind_model(Arc::new(air.wind())).with_atmosphere_model(Arc::new(air));
+    }
     let mut options = FlightOptions {
         inclination_deg: launch.inclination_deg,
         heading_deg: launch.heading_deg,

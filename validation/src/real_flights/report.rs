@@ -146,7 +146,7 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
         out,
         "Written by `cargo run -p hpr-validation --bin real-flights` from `validation/real-flights/flights.json` (the eight rockets of RocketPy's real-flight notebooks, with their sources and assumptions: `validation/real-flights/README.md`) and RocketPy 1.13's flights of the same inputs (`validation/rocketpy/reference/real-flights.json`, recorded by `validation/rocketpy/real_flights.py`); `validation/tests/real_flights_shared_data.rs` holds it to the code. The thrust curves, the teams' drag curves and the logs are RocketPy's data files (MIT licence).\n"
     );
-    let _ = writeln!(out, "Every flight here is in the standard atmosphere with no wind (the days' weather waits for hpr's weather readers), so part of each error is the day's air. Apogees are the centre of mass's height gained from the pad, as an altimeter zeroed on the pad reads it.\n");
+    let _ = writeln!(out, "Every flight here flies the day's air (`validation/real-flights/weather/`: the ERA5 reanalysis of the launch hour where the data has it, else the pad's pressure and temperature from the log with the standard lapse rate; Valetudo, with neither, the standard atmosphere). Apogees are the centre of mass's height gained from the pad, as an altimeter zeroed on the pad reads it.\n");
     let _ = writeln!(out, "## Apogee against the measured one\n");
     let _ = writeln!(out, "| rocket | measured (m) | hpr, own drag (m) | error | hpr, team's drag (m) | error | RocketPy, team's drag (m) | error |");
     let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");

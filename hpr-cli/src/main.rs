@@ -27,6 +27,8 @@ enum Command {
     Motors(commands::motors::MotorsArgs),
     /// Convert a design file (.ork, .hpr, .hprz, rocket JSON) to .hpr, .hprz or rocket JSON.
     Convert(commands::convert::ConvertArgs),
+    /// Fly a design against a flight log: apogee error, altitude RMS, time offset, fitted drag.
+    Compare(Box<commands::compare::CompareArgs>),
     /// Fly a design many times with its inputs scattered: the spread of apogee and landing.
     Mc(Box<commands::mc::McArgs>),
     /// Find the ballast or dimension that puts the apogee (or a margin) on a chosen value.
@@ -44,6 +46,7 @@ fn main() -> ExitCode {
         Command::Convert(args) => commands::convert::run(args),
         Command::Mc(args) => commands::mc::run(args),
         Command::Solve(args) => commands::solve::run(args),
+        Command::Compare(args) => commands::compare::run(args),
     };
     match result {
         Ok(output) => {

@@ -14,6 +14,7 @@ pub mod catalog;
 pub mod design_file;
 pub mod eng;
 pub mod example;
+pub mod flight_log;
 pub mod from_file;
 pub mod motor_file;
 pub mod ork;

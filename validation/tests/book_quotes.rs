@@ -62,5 +62,5 @@ fn the_books_quotes_equal_the_reports_they_quote() {
             std::fs::write(&path, page).unwrap();
         }
     }
-    assert!(checked >= 3, "the Accuracy chapter quotes its three report sections, found {checked}");
+    assert!(checked >= 5, "the Accuracy chapter quotes its five report sections, found {checked}");
 }

@@ -31,6 +31,11 @@ fn shared_data_the_report_and_the_designs_are_what_the_code_makes() {
         committed == report,
         "reports/real-flights.md differs from what the code makes now: run `cargo run -p hpr-validation --bin real-flights`"
     );
+    let readme = std::fs::read_to_string(suite_dir().join("README.md")).unwrap();
+    assert!(
+        readme == hpr_validation::real_flights::report::readme(&suite),
+        "real-flights/README.md differs from flights.json"
+    );
     for spec in &suite.rockets {
         let file = suite_dir().join(format!("{}.hpr", spec.file));
         let text = std::fs::read_to_string(&file).unwrap();

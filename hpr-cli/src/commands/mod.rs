@@ -1,5 +1,6 @@
 //! The subcommands, one file each.
 
+pub mod compare;
 pub mod convert;
 pub mod mc;
 pub mod model_flag;

@@ -106,11 +106,11 @@ pub enum Setup {
     AsRocketPy,
 }
 
-/// Flies `rocket` (built from `spec`) with the drag chosen in the day's air ([`weather`]; the
-/// standard atmosphere and calm where there is none).
-pub fn fly(spec: &RocketSpec, rocket: &Rocket, drag: DragChoice, setup: Setup) -> Result<SuiteFlight> {
+/// The environment and flight options a suite flight flies: the day's air ([`weather`]; the
+/// standard atmosphere and calm where there is none), the rail, the drag chosen and the setup's
+/// conventions.
+pub fn flight_inputs(spec: &RocketSpec, drag: DragChoice, setup: Setup) -> Result<(Environment, FlightOptions)> {
     hpr_models::link();
-    let mut rocket = rocket.clone();
     let launch = &spec.launch;
     let mut environment = Environment::new(launch.latitude_deg, launch.longitude_deg, launch.elevation_m)?;
     if let Some(air) = weather(spec)? {
@@ -128,19 +128,25 @@ pub fn fly(spec: &RocketSpec, rocket: &Rocket, drag: DragChoice, setup: Setup) -
         ..FlightOptions::default()
     };
     if setup == Setup::AsRocketPy {
-        rocket.set_body_lift(false);
         environment = environment.with_gravity("vertical_taylor")?;
         options.moment_reference = MomentReference::RocketPy113;
         options.jet_damping = JetDamping::RocketPy;
         options.rail_exit = RailExit::ForwardGuide;
     }
-    let flight = Flight::new(&rocket, &environment, launch.rail_length_m, options)?;
-    let times = flight.column("time_s")?;
-    let heights = flight.column("height_above_ground_m")?;
-    let start = heights[0];
-    let apogee_t = flight.apogee_time_s();
-    let ascent: Vec<[f64; 2]> =
-        times.iter().zip(&heights).filter(|(t, _)| **t <= apogee_t).map(|(t, h)| [*t, h - start]).collect();
+    Ok((environment, options))
+}
+
+/// Flies `rocket` (built from `spec`) with the drag chosen ([`flight_inputs`]); RocketPy's
+/// setup also takes the body's lift off, as RocketPy has none.
+pub fn fly(spec: &RocketSpec, rocket: &Rocket, drag: DragChoice, setup: Setup) -> Result<SuiteFlight> {
+    let mut rocket = rocket.clone();
+    if setup == Setup::AsRocketPy {
+        rocket.set_body_lift(false);
+    }
+    let (environment, options) = flight_inputs(spec, drag, setup)?;
+    let flight = Flight::new(&rocket, &environment, spec.launch.rail_length_m, options)?;
+    let ascent = hpr_formats::flight_log::ascent(&flight)?;
+    let start = flight.column("height_above_ground_m")?.first().copied().unwrap_or(0.0);
     let apogee_gain_m = flight.apogee_m() - start;
     Ok(SuiteFlight { flight, ascent, apogee_gain_m })
 }

@@ -6,7 +6,9 @@ use std::fmt::Write;
 use hpr_api::Result;
 use serde_json::Value;
 
-use super::log::{compare, FlightLog};
+use hpr_formats::flight_log::{compare_ascent, fit_drag};
+
+use super::log::read as read_log;
 use super::rocket::build;
 use super::spec::{RocketSpec, Suite};
 use super::{fly, rocketpy_reference, team_drag, DragChoice, Setup};
@@ -53,6 +55,9 @@ pub struct RocketRow {
     pub team_rms_m: Option<f64>,
     /// The top Mach number with hpr's own drag.
     pub own_max_mach: f64,
+    /// The factor on hpr's own drag that best matches the log, its uncertainty, and the
+    /// altitude RMS there, m.
+    pub fitted_drag_scale: Option<[f64; 3]>,
     /// hpr's C_D0 breakdown against the team's curve, coasting, at Mach 0.3 and at top Mach.
     pub drag_rows: Vec<DragRow>,
 }
@@ -82,9 +87,17 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
     let same = fly(spec, &rocket, DragChoice::Team, Setup::AsRocketPy)?;
     let results = reference.map(|r| &r["rockets"][&spec.name]["results"]);
     let rp = |key: &str| results.and_then(|r| r[key].as_f64());
-    let log = spec.log.as_ref().map(FlightLog::read).transpose()?;
-    let own_log = log.as_ref().and_then(|l| compare(l, &own.ascent));
-    let team_log = log.as_ref().and_then(|l| compare(l, &team.ascent));
+    let log = spec.log.as_ref().map(read_log).transpose()?;
+    let own_log = log.as_ref().map(|l| compare_ascent(l, &own.ascent)).transpose()?;
+    let team_log = log.as_ref().map(|l| compare_ascent(l, &team.ascent)).transpose()?;
+    // The drag scale on hpr's own drag that best matches the log.
+    let fit = match &log {
+        Some(l) => {
+            let (environment, options) = super::flight_inputs(spec, DragChoice::Own, Setup::Hpr)?;
+            Some(fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, l)?)
+        }
+        None => None,
+    };
     let table = team_drag(spec)?;
     let mut drag_rows = Vec::new();
     for (mach, thrusting) in [(0.3, false), (0.3, true), (own.flight.max_mach(), false)] {
@@ -111,6 +124,7 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         own_rms_m: own_log.map(|c| c.altitude_rms_m),
         team_rms_m: team_log.map(|c| c.altitude_rms_m),
         own_max_mach: own.flight.max_mach(),
+        fitted_drag_scale: fit.map(|f| [f.scale, f.scale_sd, f.comparison.altitude_rms_m]),
         drag_rows,
     })
 }
@@ -178,13 +192,13 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
         rows.len()
     );
     let _ = writeln!(out, "## Against the logs\n");
-    let _ = writeln!(out, "Times from ignition; the log's ignition is put where the log and the flight each first pass 10 m. The RMS is of hpr's altitude less the log's over the log's ascent.\n");
-    let _ = writeln!(out, "| rocket | time to apogee, log (s) | hpr own (s) | hpr team (s) | top speed, hpr own (m/s) | hpr team (m/s) | RocketPy (m/s) | altitude RMS, own (m) | team (m) |");
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "Times from ignition; the log's ignition is put where the log and the flight each first pass 10 m. The RMS is of hpr's altitude less the log's over the log's ascent. The fitted scale is `hpr_formats::flight_log::fit_drag`'s (`hpr compare DESIGN LOG --fit`): the factor on hpr's own C_D0 that makes the flight's altitude nearest the log's, with its uncertainty from the RMS's curvature (a lower bound: a log's errors are correlated in time).\n");
+    let _ = writeln!(out, "| rocket | time to apogee, log (s) | hpr own (s) | hpr team (s) | top speed, hpr own (m/s) | hpr team (m/s) | RocketPy (m/s) | altitude RMS, own (m) | team (m) | own drag scale fitted to the log | RMS there (m) |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let _ = writeln!(
             out,
-            "| {} | {} | {:.1} | {:.1} | {:.0} | {:.0} | {} | {} | {} |",
+            "| {} | {} | {:.1} | {:.1} | {:.0} | {:.0} | {} | {} | {} | {} | {} |",
             r.name,
             opt(r.log_apogee_time_s, 1),
             r.own_apogee_time_s,
@@ -194,12 +208,14 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
             opt(r.rocketpy_speed_m_s, 0),
             opt(r.own_rms_m, 0),
             opt(r.team_rms_m, 0),
+            r.fitted_drag_scale.map_or("—".into(), |[k, sd, _]| format!("{k:.3} ± {sd:.3}")),
+            opt(r.fitted_drag_scale.map(|f| f[2]), 0),
         );
     }
     let (own_rms, n) = mean_abs(rows.iter().filter_map(|r| r.own_rms_m));
     let (team_rms, _) = mean_abs(rows.iter().filter_map(|r| r.team_rms_m));
     let (time_err, _) = mean_abs(rows.iter().filter_map(|r| r.log_apogee_time_s.map(|t| r.own_apogee_time_s - t)));
-    let _ = writeln!(out, "| **mean over the {n} logs** | | mean abs. difference {time_err:.1} s | | | | | **{own_rms:.0}** | **{team_rms:.0}** |\n");
+    let _ = writeln!(out, "| **mean over the {n} logs** | | mean abs. difference {time_err:.1} s | | | | | **{own_rms:.0}** | **{team_rms:.0}** | | |\n");
     let _ = writeln!(out, "## Same inputs as RocketPy\n");
     let _ = writeln!(out, "hpr flying RocketPy's inputs and conventions: the team's curve, the same mass and motor, no body lift, RocketPy's gravity and rotational equations (RocketPy-Team/RocketPy#1186), the rail left at the forward button. Bounds: apogee within {:.1}%, static margin within {:.2} calibres.\n", 100.0 * SAME_INPUTS_APOGEE_BOUND, SAME_INPUTS_MARGIN_BOUND_CAL);
     let _ = writeln!(out, "| rocket | RocketPy apogee (m) | hpr (m) | difference | RocketPy margin (cal) | hpr (cal) | difference | within bounds |");
@@ -256,6 +272,60 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
     let _ = writeln!(out, "\n## Assumptions shared by every rocket\n");
     for a in &suite.common_assumptions {
         let _ = writeln!(out, "- {a}");
+    }
+    out
+}
+
+/// `real-flights/README.md`: each rocket's sources and every assumption, from `flights.json`.
+pub fn readme(suite: &Suite) -> String {
+    let mut out = String::from("# Real flights: the suite\n\n");
+    let _ = writeln!(out, "Written by `cargo run -p hpr-validation --bin real-flights` from `flights.json`; the report is `../reports/real-flights.md`.\n");
+    let _ = writeln!(out, "{}\n", suite.about);
+    let _ = writeln!(out, "Files: `flights.json` (the inputs), `<rocket>.hpr` (hpr's design of each, read by `hpr sim` and `hpr.Rocket.from_file`), `weather/<rocket>.json` (the day's air, written by `weather.py`), `../rocketpy/real_flights.py` (RocketPy 1.13 flying the same inputs, its record in `../rocketpy/reference/real-flights.json`).\n");
+    let _ = writeln!(out, "A drag table whose Mach rows are out of order or repeat (Andromeda's, Astra's) is read sorted, the rows of one Mach number averaged (`hpr_models::drag::read_drag_curve_csv_any_order`, as RocketPy's `Function` sorts them); hpr's strict reader (`read_drag_curve_csv`, `hpr sim --drag-csv`) refuses such a file and says which line is out of order.\n");
+    let _ = writeln!(out, "## Every rocket\n");
+    for a in &suite.common_assumptions {
+        let _ = writeln!(out, "- {a}");
+    }
+    for r in &suite.rockets {
+        let _ = writeln!(out, "\n## {} (`{}.hpr`)\n", r.name, r.file);
+        let _ = writeln!(
+            out,
+            "- Team and flight: {}, {}; launched {} UTC from {:.6}, {:.6}, {} m, rail {} m at {}° heading {}°.",
+            r.team,
+            r.event,
+            r.launch.date_utc,
+            r.launch.latitude_deg,
+            r.launch.longitude_deg,
+            r.launch.elevation_m,
+            r.launch.rail_length_m,
+            r.launch.inclination_deg,
+            r.launch.heading_deg
+        );
+        let _ = writeln!(out, "- Source: RocketPy's `docs/examples/{}`.", r.notebook);
+        let _ = writeln!(
+            out,
+            "- Motor: RocketPy `data/{}` ({}).",
+            r.rocketpy_motor["thrust_source"].as_str().unwrap_or(""),
+            r.rocketpy_motor["class"].as_str().unwrap_or("")
+        );
+        let _ = writeln!(out, "- The team's drag: {}.", r.drag.source);
+        let _ = writeln!(out, "- Measured apogee: {} m, {}.", r.measured.apogee_agl_m, r.measured.source);
+        match &r.log {
+            Some(log) => {
+                let _ = writeln!(
+                    out,
+                    "- Log: RocketPy `data/{}`, columns `{}` (s) and `{}` ({}): {}.",
+                    log.file, log.time_column, log.altitude_column, log.altitude_unit, log.what
+                );
+            }
+            None => {
+                let _ = writeln!(out, "- Log: none.");
+            }
+        }
+        for a in &r.assumptions {
+            let _ = writeln!(out, "- Assumed: {a}");
+        }
     }
     out
 }

@@ -1,0 +1,59 @@
+//! `hpr compare DESIGN LOG`: a design flown against a log of its own flight matches it, and a
+//! log of a draggier flight asks for more drag.
+
+use std::process::Command;
+
+fn hpr(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_hpr")).args(args).output().expect("the hpr binary runs")
+}
+
+/// A log made of hpr's own recording of the example rocket (`hpr sim --export`), its heights
+/// multiplied by `scale`.
+fn log_of_own_flight(dir: &std::path::Path, design: &std::path::Path, scale: f64) -> std::path::PathBuf {
+    let recording = dir.join("recording.csv");
+    let out = hpr(&["sim", design.to_str().unwrap(), "--interval", "0.05", "--export", recording.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&recording).unwrap();
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let (t, h) = (
+        header.iter().position(|c| *c == "time_s").unwrap(),
+        header.iter().position(|c| *c == "height_above_ground_m").unwrap(),
+    );
+    let mut log = String::from("time,altitude\n");
+    let mut start = None;
+    for line in lines {
+        let cells: Vec<f64> = line.split(',').map(|c| c.parse().unwrap_or(f64::NAN)).collect();
+        let start = *start.get_or_insert(cells[h]);
+        log += &format!("{},{}\n", cells[t], scale * (cells[h] - start) / 0.3048);
+    }
+    let path = dir.join(format!("log-{scale}.csv"));
+    std::fs::write(&path, log).unwrap();
+    path
+}
+
+#[test]
+fn a_design_against_a_log_of_its_own_flight_has_no_error_and_a_lower_log_more_drag() {
+    let dir = std::env::temp_dir().join(format!("hpr-compare-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // The suite's Bella Lui (a design file of the repository's own).
+    let design =
+        std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/real-flights/bella-lui.hpr"));
+    let same = log_of_own_flight(&dir, &design, 1.0);
+    let args = |log: &std::path::Path| {
+        let out = hpr(&["compare", design.to_str().unwrap(), log.to_str().unwrap(), "--altitude-unit", "ft", "--fit"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let text = args(&same);
+    assert!(text.contains("error +0.0 m (+0.00%)"), "{text}");
+    assert!(text.contains("drag fitted to the log: 1.00"), "{text}");
+    let lower = args(&log_of_own_flight(&dir, &design, 0.95));
+    let scale: f64 =
+        lower.split("drag fitted to the log: ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+    assert!(scale > 1.05, "{lower}");
+    let missing = hpr(&["compare", design.to_str().unwrap()]);
+    assert!(!missing.status.success());
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("needs a design file and a log"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,6 +1,8 @@
 //! `hpr compare DESIGN LOG`: a design flown against a log of its own flight matches it, and a
 //! log of a draggier flight asks for more drag.
 
+#![allow(clippy::unwrap_used)]
+
 use std::process::Command;
 
 fn hpr(args: &[&str]) -> std::process::Output {

@@ -115,10 +115,10 @@ fn body_lift_moves_the_cp_forward_as_the_sheet_tabulates() {
 #[test]
 fn the_drag_builds_up_as_the_sheet_says() {
     // physics.md §5.4, sea level, Mach 0.3 (v = 102.088 m/s), regular paint: friction 0.30520 with
-    // OpenRocket's code form factor, base 0.13170, fins 0.08653 / 0.01313; an airfoil's edges
-    // none below its critical Mach number (the sheet, after the thesis, has 0.00306).
+    // OpenRocket's code form factor, base 0.13170, fins 0.08653 / 0.01313 / 0.00306.
     let tol = 5e-5;
-    for (section, fins) in [(CrossSection::Square, 0.08653), (CrossSection::Rounded, 0.01313), (CrossSection::Airfoil, 0.0)]
+    for (section, fins) in
+        [(CrossSection::Square, 0.08653), (CrossSection::Rounded, 0.01313), (CrossSection::Airfoil, 0.00306)]
     {
         let b = worked_example(section, true).drag_breakdown(0.3, false).unwrap();
         assert!((b.friction - 0.30520).abs() < tol, "friction {}", b.friction);

@@ -258,40 +258,6 @@ fn rounded_leading_edge_cd(mach: f64) -> f64 {
     }
 }
 
-/// Korn's technology factor for a conventional (not supercritical) section.
-const KORN_CONVENTIONAL: f64 = 0.87;
-
-/// An airfoil-section fin's pressure drag on its edges' frontal area, `cos2` the square of its
-/// leading edge's cosine of sweep.
-///
-/// A streamlined section has no pressure drag of its edges in subsonic flow until the flow over
-/// it turns locally supersonic: what it has below is viscous, in the friction's thickness form
-/// factor. Past its critical Mach number the drag rises as Lock's fourth-power law,
-/// `C_D = 20 (M − M_crit)⁴` on the planform (so `/ (t/c)` on the frontal area), with the
-/// drag-divergence Mach number from Korn's equation at zero lift, `M_dd = κ/cos Λ − (t/c)/cos² Λ`
-/// (κ = 0.87 for a conventional section), and `M_crit = M_dd − (0.1/80)^(1/3)` (W. H. Mason,
-/// *Configuration Aerodynamics*, Virginia Tech, 2006, ch. 7, "Transonic aerodynamics of
-/// airfoils and wings", eqs. 7-1 to 7-3; the sweep here is the leading edge's, the one a fin
-/// set's build-up keeps). It never rises above the rounded leading edge's pressure drag of the
-/// Niskanen 2013 build-up (eq. 3.89, the thesis's model for every section), which it joins by
-/// Mach 1 and follows beyond. The thesis gives an airfoil that rounded edge's rise from low
-/// subsonic speed, the bluff round edge's, which a section of a few percent thickness does not
-/// have (its critical Mach number is near 0.8, a round edge's near 0.4).
-fn airfoil_pressure_cd(mach: f64, thickness_over_chord: f64, cos2: f64) -> f64 {
-    let rounded = rounded_leading_edge_cd(mach) * cos2;
-    if mach >= 1.0 || thickness_over_chord <= 0.0 {
-        return rounded;
-    }
-    let cos = cos2.sqrt();
-    let divergence = KORN_CONVENTIONAL / cos - thickness_over_chord / cos2;
-    let critical = divergence - (0.1f64 / 80.0).cbrt();
-    if mach <= critical {
-        return 0.0;
-    }
-    let wave_on_planform = 20.0 * (mach - critical).powi(4);
-    (wave_on_planform / thickness_over_chord).min(rounded)
-}
-
 /// A launch lug's drag area C_D·A, m², as OpenRocket's `TubeCalc` models an open tube in the
 /// flow (openrocket.md §7.2): the frontal annulus as a bluff ring, `0.7 (C_stag + C_base)`,
 /// plus the pressure drop of the air driven through the bore, taken at the free-stream speed,
@@ -389,13 +355,13 @@ impl DragBuildUp {
             }
             let cf = friction.coefficient(rough.of(fin.roughness_m));
             out.friction += cf * (1.0 + 2.0 * fin.thickness_over_chord) * fin.wetted_area_m2 / a_ref;
-            let cos2 = rough.sweep_cos2(fin.leading_edge_sweep_rad);
-            let edges = match fin.cross_section {
-                CrossSection::Square => c_stag * cos2 + c_base,
-                CrossSection::Rounded => rounded_leading_edge_cd(mach) * cos2 + 0.5 * c_base,
-                CrossSection::Airfoil => airfoil_pressure_cd(mach, fin.thickness_over_chord, cos2),
+            let (leading, trailing) = match fin.cross_section {
+                CrossSection::Square => (c_stag, c_base),
+                CrossSection::Rounded => (rounded_leading_edge_cd(mach), 0.5 * c_base),
+                CrossSection::Airfoil => (rounded_leading_edge_cd(mach), 0.0),
             };
-            out.fin_pressure += edges * fin.frontal_area_m2 / a_ref;
+            let cos2 = rough.sweep_cos2(fin.leading_edge_sweep_rad);
+            out.fin_pressure += (leading * cos2 + trailing) * fin.frontal_area_m2 / a_ref;
         }
         for step in &self.steps_m2 {
             if *step > 0.0 {
@@ -510,37 +476,13 @@ mod tests {
         assert!(square.body_pressure.abs() < 1e-12);
         let rounded = worked_example(CrossSection::Rounded).breakdown(0.3, reynolds, false);
         assert!((rounded.fin_pressure - 0.01313).abs() < tol);
-        // An airfoil's edges: none at Mach 0.3 (below its critical Mach number), where the
-        // sheet follows the thesis's rounded leading edge (0.00306).
         let airfoil = worked_example(CrossSection::Airfoil).breakdown(0.3, reynolds, false);
-        assert!(airfoil.fin_pressure.abs() < 1e-15);
+        assert!((airfoil.fin_pressure - 0.00306).abs() < tol);
         // The sheet's totals use the thesis's form factor (friction 0.30911): the difference
         // of the two friction values is all that separates ours from them.
-        for (ours, sheet) in [(square.total, 0.52734), (rounded.total, 0.45394), (airfoil.total + 0.00306, 0.44387)] {
+        for (ours, sheet) in [(square.total, 0.52734), (rounded.total, 0.45394), (airfoil.total, 0.44387)] {
             assert!((ours - (sheet - 0.30911 + 0.30520)).abs() < 3e-5, "{ours} vs {sheet}");
         }
-    }
-
-    #[test]
-    fn an_airfoil_has_no_edge_drag_below_its_critical_mach_and_the_rounded_edges_beyond_mach_1() {
-        let thin = 0.03;
-        let unswept = 1.0;
-        // Korn: M_dd = 0.87 − 0.03 = 0.84, M_crit = 0.84 − 0.1077 = 0.7323.
-        assert_eq!(airfoil_pressure_cd(0.5, thin, unswept), 0.0);
-        assert_eq!(airfoil_pressure_cd(0.73, thin, unswept), 0.0);
-        let just_past = airfoil_pressure_cd(0.78, thin, unswept);
-        let expected = 20.0 * (0.78f64 - (0.84 - (0.1f64 / 80.0).cbrt())).powi(4) / thin;
-        assert!((just_past - expected).abs() < 1e-12 && just_past > 0.0, "{just_past}");
-        // Sweep delays it: 40° of sweep leaves Mach 0.8 with none.
-        let cos2 = 40f64.to_radians().cos().powi(2);
-        assert_eq!(airfoil_pressure_cd(0.8, thin, cos2), 0.0);
-        // Capped by the rounded edge's, which it follows at and past Mach 1.
-        assert!(airfoil_pressure_cd(0.97, thin, unswept) <= rounded_leading_edge_cd(0.97) + 1e-15);
-        assert_eq!(airfoil_pressure_cd(1.0, thin, unswept), rounded_leading_edge_cd(1.0));
-        assert_eq!(airfoil_pressure_cd(1.6, thin, cos2), rounded_leading_edge_cd(1.6) * cos2);
-        // In the build-up, at Mach 0.3 an airfoil's fins add no pressure drag.
-        let airfoil = worked_example(CrossSection::Airfoil).breakdown(0.3, 1e7, false);
-        assert_eq!(airfoil.fin_pressure, 0.0);
     }
 
     #[test]

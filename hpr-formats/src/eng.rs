@@ -129,6 +129,13 @@ fn parse_header(fields: &[&str], content: &str) -> std::result::Result<ThrustCur
     let delays_s = parse_delays(fields[3])?;
     let propellant_mass_kg = parse_number(fields[4], "the propellant mass in kg")?;
     let total_mass_kg = parse_number(fields[5], "the total mass in kg")?;
+    // A motor may be all propellant in code (a team's motor whose casing is in the airframe),
+    // but a motor file that says so has left its casing's mass out.
+    if total_mass_kg == propellant_mass_kg {
+        return Err(format!(
+            "expected a total mass above the propellant mass of {propellant_mass_kg} kg (the casing's mass), found the same {total_mass_kg} kg"
+        ));
+    }
     Ok(ThrustCurveSpec {
         manufacturer: fields[6].to_owned(),
         designation: fields[0].to_owned(),

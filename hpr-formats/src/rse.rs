@@ -152,6 +152,12 @@ fn engine_spec(attributes: &HashMap<String, String>) -> std::result::Result<Thru
     let length_mm = number("len", "the length in mm")?;
     let total_mass_g = number("initWt", "the loaded mass in g")?;
     let propellant_mass_g = number("propWt", "the propellant mass in g")?;
+    // A motor may be all propellant in code, but a motor file that says so left its casing out.
+    if total_mass_g == propellant_mass_g {
+        return Err(context(format!(
+            "expected a loaded mass above the propellant mass of {propellant_mass_g} g (the casing's mass), found the same {total_mass_g} g"
+        )));
+    }
     let delays_s = match attributes.get("delays") {
         Some(delays) => parse_delays(delays).map_err(context)?,
         None => Vec::new(),

@@ -206,7 +206,7 @@ fn the_committed_catalogue_is_what_the_generator_writes_shared_data() {
     assert_eq!(skipped.len(), 7, "{skipped:?}");
     assert!(skipped.contains(&"MiguelDaehn__DAT_Quark2/Q2_04.eng"), "{skipped:?}");
     let (_, why) = generated.skipped.iter().find(|(file, _)| file.ends_with("Poineer-5k-0630-nofuel.eng")).unwrap();
-    assert!(why.contains("propellant mass must be at most its loaded mass"), "{why}");
+    assert!(why.contains("expected a total mass above the propellant mass"), "{why}");
 }
 
 #[test]

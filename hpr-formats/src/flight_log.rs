@@ -11,7 +11,7 @@ use hpr_api::{HprError, Result};
 use hpr_engine::airframe::Airframe;
 use hpr_engine::environment::Environment;
 use hpr_engine::flight::{Flight, FlightOptions};
-use hpr_engine::monte_carlo::scaled_models::{OwnDragScaled, ScaledDrag};
+use hpr_engine::monte_carlo::scaled_models::ScaledDrag;
 
 /// Feet in metres (international foot).
 const FOOT_M: f64 = 0.3048;
@@ -221,13 +221,9 @@ pub fn fit_drag(
         flights += 1;
         let mut options = options.clone();
         options.interval_s = options.interval_s.or(Some(0.05));
-        let flight = match options.drag.take() {
-            Some(drag) => {
-                options.drag = Some(std::sync::Arc::new(ScaledDrag { inner: drag, scale }));
-                Flight::new(airframe, environment, rail_length_m, options)?
-            }
-            None => Flight::new(&OwnDragScaled { inner: airframe, scale }, environment, rail_length_m, options)?,
-        };
+        let drag = options.drag.take().unwrap_or_else(|| airframe.own_drag());
+        options.drag = Some(std::sync::Arc::new(ScaledDrag { inner: drag, scale }));
+        let flight = Flight::new(airframe, environment, rail_length_m, options)?;
         compare(log, &flight)
     };
     let phi = 0.5 * (5f64.sqrt() - 1.0);

@@ -4,7 +4,7 @@
 use std::process::Command;
 
 /// The chapters whose console blocks are `hpr` commands this crate runs today.
-const CHAPTERS: &[&str] = &["motors.md"];
+const CHAPTERS: &[&str] = &["motors.md", "stages.md"];
 
 /// The words of a command line, with double quotes grouping words.
 fn words(line: &str) -> Vec<String> {
@@ -68,7 +68,9 @@ fn the_chapters_console_blocks_show_what_hpr_prints() {
         for (command, shown) in blocks {
             let words = words(&command);
             assert_eq!(words[0], "hpr", "{name}: `{command}` is not an hpr command");
-            let output = Command::new(env!("CARGO_BIN_EXE_hpr")).args(&words[1..]).output().unwrap();
+            // From the repository's root, as the chapters say to run them.
+            let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+            let output = Command::new(env!("CARGO_BIN_EXE_hpr")).current_dir(root).args(&words[1..]).output().unwrap();
             let printed =
                 String::from_utf8_lossy(&output.stdout).into_owned() + &String::from_utf8_lossy(&output.stderr);
             assert_eq!(printed, shown, "{name}: `{command}` prints something else now");

@@ -1,6 +1,8 @@
 //! One whole flight, rail to ground: RocketPy's Calisto as the validation flies it (its design
 //! JSON, RocketPy's drag curve as a table, `vertical_taylor` gravity, drogue at apogee and main at
-//! 800 m), and the Python page's first flight (the bundled example, hpr's own drag, in a wind).
+//! 800 m), the Python page's first flight (the bundled example, hpr's own drag, in a wind), and
+//! that rocket on a booster (the Stages chapter's): both bodies to the ground, against the
+//! first flight's sustainer alone (the bound: at most 2.5 times).
 //! `cargo bench -p hpr-engine --bench flight` prints the medians.
 
 mod support;
@@ -20,6 +22,10 @@ fn flights(c: &mut Criterion) {
     let site = example::environment().expect("its site");
     c.bench_function("first_flight_rail_to_ground", |b| {
         b.iter(|| Flight::new(&first, &site, example::RAIL_LENGTH_M, example::flight_options()).expect("it flies"))
+    });
+    let staged = example::two_stage_rocket().expect("the two-stage example builds");
+    c.bench_function("two_stage_both_bodies_to_ground", |b| {
+        b.iter(|| Flight::new(&staged, &site, example::RAIL_LENGTH_M, example::flight_options()).expect("it flies"))
     });
 }
 

@@ -94,6 +94,9 @@ pub enum Trigger {
         /// The motor's index, from 0.
         motor: usize,
     },
+    /// When the stage below the device's separates (OpenRocket's `lowerstageseparation`: a
+    /// payload's parachute); never in a rocket with no stage below it.
+    LowerStageSeparation,
 }
 
 /// A recovery device: its drag area model, its trigger, its lag and what releases it.
@@ -110,6 +113,13 @@ pub struct Parachute {
     pub lag_s: f64,
     /// Cut away once this other device (its index, from 0) is fully open.
     pub released_by: Option<usize>,
+    /// The stage it is in, from 0 at the top (a rocket of one stage: 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub stage: usize,
+}
+
+fn is_zero(value: &usize) -> bool {
+    *value == 0
 }
 
 /// The flight's whole view of a rocket.
@@ -160,6 +170,16 @@ pub trait Airframe: Debug + Send + Sync {
     /// rate is worked out at every question.
     fn inertia_rate_may_be_reused(&self) -> bool {
         false
+    }
+    /// The motors lit after launch: (motor index, ignition time s since launch). None by
+    /// default (every motor lights at launch).
+    fn ignitions_s(&self) -> Vec<(usize, f64)> {
+        Vec::new()
+    }
+    /// The plan of a staged flight (`None`, the default, for a body of one stage), or why the
+    /// rocket's stages cannot be flown.
+    fn staging(&self) -> Result<Option<crate::rocket::Staging>> {
+        Ok(None)
     }
     /// The lifting surfaces alone at the query's condition (the static margin needs nothing
     /// else). By default through [`Airframe::aerodynamics`].

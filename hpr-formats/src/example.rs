@@ -94,3 +94,42 @@ pub fn flight_options() -> FlightOptions {
 pub fn fly() -> Result<Flight> {
     Flight::new(&rocket()?, &environment()?, RAIL_LENGTH_M, flight_options())
 }
+
+/// The booster of [`two_stage_rocket`]: a 0.5 m tube of the same diameter with its own fins
+/// and an H54 (no ejection charge used) lit at launch.
+pub const BOOSTER_TUBE_M: f64 = 0.5;
+
+/// The Python page's rocket on a booster: the booster's H54 lights at launch, the sustainer's
+/// at the booster's burnout, and the booster separates then (when the stage above lights, the
+/// default) and comes down on its own parachute at its apogee; the sustainer keeps its
+/// parachute at its ejection charge. The Stages chapter's rocket.
+pub fn two_stage_rocket() -> Result<Rocket> {
+    let mut rocket = rocket()?;
+    rocket.set_ignition(
+        0,
+        hpr_engine::rocket::Ignition { event: hpr_engine::rocket::IgnitionEvent::BurnoutBelow, delay_s: 0.0 },
+    )?;
+    rocket.add_stage("booster")?;
+    rocket.add_tube(BOOSTER_TUBE_M, 0.00115, "kraft_phenolic", TubeOptions::default())?;
+    rocket.add_motor_tube(
+        0.2,
+        0.029,
+        0.001,
+        "kraft_phenolic",
+        MotorTubeOptions { overhang_m: 0.005, ..Default::default() },
+    )?;
+    rocket.add_fins(
+        3,
+        FinOptions {
+            cross_section: CrossSection::Rounded,
+            ..FinOptions::trapezoidal(0.12, 0.05, 0.055, 0.06, 0.003175, "birch_plywood")
+        },
+    )?;
+    let h54 = crate::catalog::find_motor("H54")?;
+    rocket.set_motor(Motor::new(Arc::new(h54), None)?.with_catalog_name("H54"))?;
+    rocket.add_parachute(
+        "booster chute",
+        ParachuteOptions { diameter_m: Some(0.6), trigger: "apogee".into(), ..Default::default() },
+    )?;
+    Ok(rocket)
+}

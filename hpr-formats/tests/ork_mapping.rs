@@ -58,13 +58,15 @@ fn a_plain_design_flies_with_its_motor_and_parachute() {
 }
 
 #[test]
-fn an_air_start_is_refused_with_the_motor_and_its_line() {
+fn an_air_start_is_a_motor_lit_after_its_delay() {
     let late = "<ignitionevent>launch</ignitionevent><ignitiondelay>2.0</ignitiondelay>";
-    let HprError::Unsupported(message) = fly(&design("", late, ""), false).unwrap_err() else { panic!() };
-    assert_eq!(
-        message,
-        "t.ork, configuration `[H128W-6]`: the motor AeroTech H128W in innertube `Mount` (line 8) (stage 0) lights at launch plus 2 s (an air start), not at launch; hpr flies only motors lit at launch"
-    );
+    let rocket = fly(&design("", late, ""), false).unwrap().rocket;
+    let ignition = rocket.motors()[0].ignition;
+    assert_eq!((ignition.event, ignition.delay_s), (hpr_engine::rocket::IgnitionEvent::Launch, 2.0));
+    assert_eq!(hpr_engine::airframe::Airframe::ignitions_s(&rocket), vec![(0, 2.0)]);
+    let never = "<ignitionevent>never</ignitionevent><ignitiondelay>0.0</ignitiondelay>";
+    let HprError::InvalidInput(message) = fly(&design("", never, ""), false).unwrap_err() else { panic!() };
+    assert!(message.ends_with("expected a motor lit at launch, found none; fly one with --motor"), "{message}");
 }
 
 #[test]
@@ -101,10 +103,10 @@ fn unpowered_pods_fly_as_masses_with_a_note() {
 }
 
 #[test]
-fn a_second_stage_flies_as_one_stack_with_a_note_unless_it_separates_under_power() {
+fn a_second_stage_is_a_stage_with_its_separation_and_one_that_never_comes_is_refused_by_name() {
     let booster = |event: &str| {
         format!(
-            r#"<stage><name>Booster</name><separationevent>{event}</separationevent><separationdelay>0</separationdelay><subcomponents>
+            r#"<stage><name>Booster</name><separationevent>{event}</separationevent><separationdelay>0.5</separationdelay><subcomponents>
 <bodytube><name>Booster tube</name><material type="bulk" density="1300.0">Blue</material><length>0.3</length><thickness>0.0015</thickness><radius>0.03</radius></bodytube>
 </subcomponents></stage>"#
         )
@@ -112,16 +114,24 @@ fn a_second_stage_flies_as_one_stack_with_a_note_unless_it_separates_under_power
     // The motor sits in the upper stage, which is not the bottom one: `automatic` would be the
     // booster's ejection charge, so it is lit at launch explicitly.
     let launch = "<ignitionevent>launch</ignitionevent><ignitiondelay>0.0</ignitiondelay>";
-    let stacked = fly(&design("", launch, &booster("ejection")), false).unwrap();
-    assert!(
-        stacked.rocket.notes().iter().any(|n| n.contains("would separate at ejection")),
-        "{:?}",
-        stacked.rocket.notes()
+    let staged = fly(&design("", launch, &booster("launch")), false).unwrap().rocket;
+    let stages = staged.stages();
+    assert_eq!(stages.iter().map(|s| s.name.as_str()).collect::<Vec<_>>(), ["Sustainer", "Booster"]);
+    assert_eq!(stages[1].separation.event, hpr_engine::rocket::SeparationEvent::Launch);
+    assert_eq!(stages[1].separation.delay_s, 0.5);
+    let plan = staged.staging().unwrap().unwrap();
+    assert_eq!((plan.segments.len(), plan.dropped.len(), plan.dropped[0].separation_s), (2, 1, 0.5));
+    // The booster has no motor, so its ejection charge never comes.
+    let stacked = fly(&design("", launch, &booster("ejection")), false).unwrap().rocket;
+    let HprError::InvalidInput(message) = stacked.staging().unwrap_err() else { panic!() };
+    assert_eq!(
+        message,
+        "stage `Booster` separates at ejection, which never comes: no motor of stage `Booster` has an ejection charge (a delay)"
     );
-    let HprError::Unsupported(message) = fly(&design("", launch, &booster("launch")), false).unwrap_err() else {
+    let HprError::Unsupported(message) = fly(&design("", launch, &booster("apogee")), false).unwrap_err() else {
         panic!()
     };
-    assert!(message.contains("stage `Booster` (line 14) separates at launch while its motors burn"), "{message}");
+    assert!(message.contains("stage `Booster` (line 14) separates at `apogee`"), "{message}");
 }
 
 #[test]

@@ -191,6 +191,33 @@ impl PyFlight {
         COLUMNS.iter().map(|column| (column.name, column.unit, column.description)).collect()
     }
 
+    /// Each body of a staged flight, the stack's top (this flight's own record) first, then each
+    /// stage in the order it dropped away: a list of dictionaries with its ``name``,
+    /// ``separation_time_s`` (None for the top), ``summary`` (its landing names the body),
+    /// ``events``, ``envelope_flags``, ``notes`` and ``series`` (each column's read-only array,
+    /// from the pad). Empty for a rocket of one stage.
+    #[getter]
+    fn bodies<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        let mut out = Vec::new();
+        for body in self.inner.bodies() {
+            let dict = PyDict::new(py);
+            dict.set_item("name", &body.name)?;
+            dict.set_item("separation_time_s", body.separation_time_s)?;
+            dict.set_item("summary", serialized_to_python(py, &body.summary)?)?;
+            dict.set_item("landing", serialized_to_python(py, &body.summary.landing)?)?;
+            dict.set_item("events", serialized_to_python(py, &body.events)?)?;
+            dict.set_item("envelope_flags", serialized_to_python(py, &body.envelope_flags)?)?;
+            dict.set_item("notes", body.notes.clone())?;
+            let series = PyDict::new(py);
+            for (index, column) in COLUMNS.iter().enumerate() {
+                series.set_item(column.name, read_only_array(py, body.recording.column_values(index))?)?;
+            }
+            dict.set_item("series", series)?;
+            out.push(dict);
+        }
+        Ok(out)
+    }
+
     /// The whole recording: a dictionary from each column's name to its read-only array.
     #[getter]
     fn series<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {

@@ -389,9 +389,50 @@ impl PyRocket {
     ///
     /// Args:
     ///     motor: an ``hpr.Motor``, with the ejection delay it flies with.
-    #[pyo3(signature = (motor))]
-    fn set_motor(&mut self, motor: &PyMotor) -> PyResult<()> {
-        self.inner.set_motor(engine_motor(motor)?).py()
+    ///     ignition: when it lights: ``"launch"`` (the default); ``"burnout_below"``, at the
+    ///         burnout of the stage below; ``"ejection_below"``, at the ejection charge of the
+    ///         stage below (see Stages).
+    ///     ignition_delay_s: seconds after that event (an air start), 0 by default. Named apart
+    ///         from the motor's own ``delay_s``, its ejection delay.
+    #[pyo3(signature = (motor, *, ignition="launch", ignition_delay_s=0.0))]
+    fn set_motor(&mut self, motor: &PyMotor, ignition: &str, ignition_delay_s: f64) -> PyResult<()> {
+        let event = choice::<hpr_engine::rocket::IgnitionEvent>(ignition)?;
+        self.inner.set_motor(engine_motor(motor)?).py()?;
+        let index = self.inner.motors().len() - 1;
+        self.inner.set_ignition(index, hpr_engine::rocket::Ignition { event, delay_s: ignition_delay_s }).py()
+    }
+
+    /// Starts a new stage below the parts so far: the parts, motors and parachutes added next
+    /// are in it. The first call makes the parts before it the top stage, ``"sustainer"``.
+    /// The new stage separates when the stage above lights until ``separate`` says otherwise.
+    /// Returns the stage's number, 0 at the top.
+    ///
+    /// Args:
+    ///     name: the stage's name, its body's name in ``flight.bodies``.
+    #[pyo3(signature = (name))]
+    fn add_stage(&mut self, name: &str) -> PyResult<usize> {
+        self.inner.add_stage(name).py()
+    }
+
+    /// Sets when a stage lets go of the stack above it.
+    ///
+    /// Args:
+    ///     stage: the stage's name.
+    ///     at: ``"upper_ignition"`` (the default), when the stage above lights; ``"burnout"``
+    ///         or ``"ejection"``, its own motors' burnout or ejection charge; ``"ignition"``,
+    ///         its own first ignition; ``"launch"`` (with ``delay_s``, a time); ``"never"``.
+    ///     delay_s: seconds after that event, 0 by default.
+    #[pyo3(signature = (stage, *, at="upper_ignition", delay_s=0.0))]
+    fn separate(&mut self, stage: &str, at: &str, delay_s: f64) -> PyResult<()> {
+        let event = choice::<hpr_engine::rocket::SeparationEvent>(at)?;
+        self.inner.separate(stage, hpr_engine::rocket::Separation { event, delay_s }).py()
+    }
+
+    /// The stages, top first: each a dictionary of its ``name``, ``first_component`` and
+    /// ``separation`` (``event`` and ``delay_s``); empty for a rocket of one stage.
+    #[getter]
+    fn stages(&self, py: Python<'_>) -> PyResult<PyObject> {
+        crate::json_value::serialized_to_python(py, &self.inner.stages())
     }
 
     /// A parachute: either a canopy ``diameter_m`` across, with its type's drag coefficient or

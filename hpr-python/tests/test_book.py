@@ -23,6 +23,8 @@ CHAINS = {
     "calisto": ["calisto_from_file", "calisto_drag_table"],
     # When something is wrong.
     "something_wrong": ["something_wrong"],
+    # Stages: a sustainer on a booster, each body to its own landing.
+    "stages": ["stages"],
 }
 
 

@@ -13,7 +13,7 @@ use std::time::Instant;
 use hpr_api::{HprError, Result};
 use hpr_engine::airframe::Airframe;
 use hpr_engine::environment::Environment;
-use hpr_engine::flight::{Flight, FlightOptions, COLUMNS};
+use hpr_engine::flight::{EventKind, Flight, FlightOptions, COLUMNS};
 use hpr_engine::rocket::Rocket;
 
 use super::setup::{Setup, SetupArgs};
@@ -185,12 +185,31 @@ fn summary_text(
     let _ = writeln!(out, "\nevents");
     for event in flight.events() {
         let part = match (event.kind, event.index) {
+            (EventKind::Ignition, Some(index)) => rocket
+                .motors()
+                .get(index)
+                .map_or(String::new(), |m| format!(" ({})", m.motor.catalog_name().unwrap_or(m.motor.designation()))),
+            (EventKind::Separation, Some(index)) => {
+                rocket.stages().get(index).map_or(String::new(), |stage| format!(" ({})", stage.name))
+            }
             (_, Some(index)) => rocket.parachutes().get(index).map_or(String::new(), |p| format!(" ({})", p.name)),
             _ => String::new(),
         };
         // Rounded first so a hair below the pad prints as 0.0, not -0.0.
         let height = (event.sample.get("height_above_ground_m").unwrap_or(f64::NAN) * 10.0).round() / 10.0 + 0.0;
         let _ = writeln!(out, "  {:<11} {:9.3} s  {:8.1} m{part}", event.kind.name(), event.time_s, height);
+    }
+    if !flight.bodies().is_empty() {
+        let _ = writeln!(out, "\nbodies (each to its own landing)");
+    }
+    for body in flight.bodies() {
+        let b = &body.summary;
+        let separated = body.separation_time_s.map_or("stays on top".to_string(), |t| format!("drops at {t:.2} s"));
+        let _ = writeln!(
+            out,
+            "  {:<14} {separated:<15} apogee {:7.1} m at {:6.2} s, top speed {:6.1} m/s, lands {:5.0} m from the pad at {:6.1} s, {:5.1} m/s descending",
+            body.name, b.apogee_m, b.apogee_time_s, b.max_speed_m_s, b.landing.distance_m, b.landing.time_s, b.landing.descent_rate_m_s
+        );
     }
     for flag in flight.envelope_flags() {
         let _ = writeln!(out, "\nflag {}: {} (at {:.2} s)", flag.flag, flag.message, flag.time_s);

@@ -15,6 +15,10 @@
 //!   changes (İ by a central difference of the mass properties). How strong the jet damping is
 //!   can be set ([`JetDamping`]). Valid while the aerodynamics are (subsonic to low supersonic
 //!   Barrowman; α below ~10°).
+//! - **A dropped stage** ([`Dynamics::descent_acceleration`], the book's Stages chapter): a
+//!   point mass with the attitude frozen, under its own zero-lift drag C_D0·A until its apogee,
+//!   then under OpenRocket's tumbling drag area (Niskanen's technical documentation §3.5) until
+//!   a canopy of its own opens.
 //! - **Descent under canopy** ([`Dynamics::descent_acceleration`]): a point mass with the
 //!   attitude frozen, drag −½ρ(Σ C_D S)|v − w|(v − w) of every open canopy; added air mass is
 //!   left out, so the canopy opens faster than RocketPy's; the steady descent rate is the same.
@@ -198,6 +202,11 @@ pub struct Dynamics<'a> {
     pub phase: Phase,
     /// Open canopies: (parachute index, time fully open).
     pub open_canopies: Vec<(usize, f64)>,
+    /// A dropped stage's drag area while it tumbles with no canopy open, m² (0 for any other).
+    pub tumbling_drag_area_m2: f64,
+    /// A dropped stage before its apogee: it coasts up nose first under its own zero-lift drag
+    /// (as a stable body would) and tumbles only once it turns over.
+    pub coasting_nose_first: bool,
 }
 
 impl<'a> Dynamics<'a> {
@@ -238,6 +247,8 @@ impl<'a> Dynamics<'a> {
             last: None,
             phase: Phase::Rail,
             open_canopies: Vec::with_capacity(airframe.parachutes().len()),
+            tumbling_drag_area_m2: 0.0,
+            coasting_nose_first: false,
         }
     }
 
@@ -416,8 +427,24 @@ impl<'a> Dynamics<'a> {
 
     /// Under canopy: the acceleration of every open canopy's drag, −½ρ(Σ C_D S)|v − w|(v − w)/m
     /// (ENU, m/s², without gravity and Coriolis).
-    fn descent_acceleration(&self, time_s: f64, evaluation: &mut Evaluation) -> Result<Vector3> {
-        let mut drag_area_m2 = 0.0;
+    fn descent_acceleration(&mut self, time_s: f64, evaluation: &mut Evaluation) -> Result<Vector3> {
+        // A dropped stage's own drag counts only until a canopy opens, as OpenRocket's descent
+        // under canopy leaves the body's drag out; any other body's is 0 here.
+        let mut drag_area_m2 = if !self.open_canopies.is_empty() {
+            0.0
+        } else if self.coasting_nose_first {
+            let query = AeroQuery {
+                mach: evaluation.mach,
+                airspeed_m_s: evaluation.airspeed_m_s,
+                air: evaluation.air,
+                alpha_rad: 0.0,
+                thrusting: false,
+                time_s,
+            };
+            self.airframe.axial_drag_coefficient(self.cd0(&query)?, 0.0) * self.reference_area_m2
+        } else {
+            self.tumbling_drag_area_m2
+        };
         for &(index, open_time_s) in &self.open_canopies {
             let parachute = &self.airframe.parachutes()[index];
             drag_area_m2 += parachute.drag.drag_area_m2(&RecoveryContext {

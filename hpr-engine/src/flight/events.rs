@@ -17,6 +17,10 @@ pub enum EventKind {
     RailExit,
     /// The last motor stops burning.
     Burnout,
+    /// A motor lit after launch lights (an upper stage, an air start); its index is the motor's.
+    Ignition,
+    /// A stage lets go of the stack above it; its index is the stage's, from 0 at the top.
+    Separation,
     /// The vertical velocity passes zero going down.
     Apogee,
     /// A parachute's charge fires.
@@ -34,6 +38,8 @@ impl EventKind {
             Self::Liftoff => "liftoff",
             Self::RailExit => "rail_exit",
             Self::Burnout => "burnout",
+            Self::Ignition => "ignition",
+            Self::Separation => "separation",
             Self::Apogee => "apogee",
             Self::Trigger => "trigger",
             Self::Deployment => "deployment",
@@ -47,7 +53,8 @@ impl EventKind {
 pub struct Event {
     /// What happened.
     pub kind: EventKind,
-    /// The parachute (trigger, deployment) or motor it is about, counted from 0.
+    /// The parachute (trigger, deployment), motor (ignition) or stage (separation) it is about,
+    /// counted from 0.
     pub index: Option<usize>,
     /// When, s since ignition.
     #[serde(deserialize_with = "f64_or_nan")]

@@ -41,6 +41,24 @@ pub struct Landing {
     pub body: Option<String>,
 }
 
+impl Landing {
+    /// No landing (a flight stopped in the air, at a separation).
+    pub(crate) fn unreached() -> Self {
+        let nan = f64::NAN;
+        Self {
+            time_s: nan,
+            latitude_deg: nan,
+            longitude_deg: nan,
+            east_m: nan,
+            north_m: nan,
+            distance_m: nan,
+            ground_hit_speed_m_s: nan,
+            descent_rate_m_s: nan,
+            body: None,
+        }
+    }
+}
+
 /// Every metric of a flight.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {

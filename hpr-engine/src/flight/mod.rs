@@ -18,6 +18,7 @@
 //! # Ok(()) }
 //! ```
 
+mod bodies;
 mod dynamics;
 mod events;
 mod geodesy;
@@ -35,6 +36,7 @@ use std::sync::Arc;
 use hpr_api::{Drag, HprError, Result, Site};
 use serde::{Deserialize, Serialize};
 
+pub use bodies::Body;
 pub use dynamics::{JetDamping, MomentReference};
 pub use events::{Event, EventKind};
 pub use geodesy::offset_to_geodetic;
@@ -122,6 +124,10 @@ pub struct Flight {
     issue_warnings: Vec<IssueWarning>,
     notes: Vec<String>,
     recording: Recording,
+    /// Each body of a staged flight, the stack's top first (empty for a rocket of one stage,
+    /// which stays one body).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    bodies: Vec<Body>,
 }
 
 /// Flies `airframe` as [`Flight::new`] does and returns its summary alone, the same bit for
@@ -133,6 +139,10 @@ pub fn fly_summary(
     options: &FlightOptions,
 ) -> Result<Summary> {
     check_options(rail_length_m, options)?;
+    if let Some(staging) = airframe.staging()? {
+        let mut bodies = bodies::fly_staged(&staging, environment, rail_length_m, options)?;
+        return Ok(bodies.swap_remove(0).summary);
+    }
     Ok(run::fly(airframe, environment, rail_length_m, options, run::Keep::Summary)?.summary)
 }
 
@@ -174,6 +184,9 @@ impl Flight {
         options: FlightOptions,
     ) -> Result<Self> {
         check_options(rail_length_m, &options)?;
+        if let Some(staging) = airframe.staging()? {
+            return Self::staged(&staging, environment, rail_length_m, options);
+        }
         let outcome = run::fly(airframe, environment, rail_length_m, &options, run::Keep::Recording)?;
         let issue_warnings = known_issues::for_flight(
             airframe,
@@ -194,7 +207,45 @@ impl Flight {
             issue_warnings,
             notes: outcome.notes,
             recording: outcome.recording,
+            bodies: Vec::new(),
         })
+    }
+
+    /// A staged flight: every body flown to the ground; the flight's own record is the stack's
+    /// top's (the body that carries the nose), each body's is in [`Flight::bodies`].
+    fn staged(
+        staging: &crate::rocket::Staging,
+        environment: &Environment,
+        rail_length_m: f64,
+        options: FlightOptions,
+    ) -> Result<Self> {
+        let bodies = bodies::fly_staged(staging, environment, rail_length_m, &options)?;
+        let top = &bodies[0];
+        let sustainer = staging.segments.last().map(|s| &s.rocket).ok_or_else(|| {
+            HprError::Integration("a staged flight needs a stack to fly, and its plan has none".into())
+        })?;
+        let issue_warnings =
+            known_issues::for_flight(sustainer, environment, options.drag.is_none(), &top.recording, &top.events)?;
+        Ok(Self {
+            hpr_version: env!("CARGO_PKG_VERSION").into(),
+            site: environment.site(),
+            rail_length_m,
+            inclination_deg: options.inclination_deg,
+            heading_deg: options.heading_deg,
+            summary: top.summary.clone(),
+            events: top.events.clone(),
+            envelope_flags: top.envelope_flags.clone(),
+            issue_warnings,
+            notes: top.notes.clone(),
+            recording: top.recording.clone(),
+            bodies,
+        })
+    }
+
+    /// Each body of a staged flight, the stack's top (the flight's own record) first, then each
+    /// stage that dropped away in the order it separated; empty for a rocket of one stage.
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
     }
 
     /// Highest height of the centre of mass above the pad, m.

@@ -142,6 +142,11 @@ impl Recording {
         self.rows.push(sample);
     }
 
+    /// The rows of `other` after these (a body's flight after the stack's it left).
+    pub(crate) fn extend(&mut self, other: &Recording) {
+        self.rows.extend_from_slice(&other.rows);
+    }
+
     /// The rows.
     pub fn rows(&self) -> &[Sample] {
         &self.rows

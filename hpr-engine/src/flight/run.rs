@@ -32,6 +32,41 @@ pub struct Outcome {
     pub envelope_flags: Vec<EnvelopeFlag>,
     pub notes: Vec<String>,
     pub recording: Recording,
+    /// Where it was when it stopped at its stop time (a separation), to go on from.
+    pub end: Option<Resume>,
+}
+
+/// A parachute's state, handed from one body's flight to the next at a separation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CanopyState {
+    /// Its charge has not fired.
+    Waiting,
+    /// Fired, fully open at this time, s.
+    Fired { opens_at_s: f64 },
+    /// Fully open since this time, s.
+    Open { since_s: f64 },
+    /// Cut away.
+    Released,
+}
+
+/// Where a body's flight starts when it does not start on the rail: the stack's state at a
+/// separation, moved to the body's own centre of mass.
+#[derive(Debug, Clone)]
+pub struct Resume {
+    /// When, s since launch.
+    pub time_s: f64,
+    /// The body's state then.
+    pub state: StateVector,
+    /// The apogee has passed.
+    pub apogee_seen: bool,
+    /// The last motor has burnt out (the rows after are no longer under power).
+    pub burnout_s: Option<f64>,
+    /// Each of the body's parachutes' state.
+    pub canopies: Vec<CanopyState>,
+    /// Some: the body tumbles as a point mass with this drag area (m²) until a canopy opens.
+    pub tumbling_drag_area_m2: Option<f64>,
+    /// The event the body's flight begins with (a separation, with the stage's index).
+    pub event: Option<(EventKind, Option<usize>)>,
 }
 
 /// What a flight keeps of its rows.
@@ -60,6 +95,10 @@ enum Node {
     Burnout,
     Fire(usize),
     Open(usize),
+    /// A motor lit after launch lights.
+    Ignition(usize),
+    /// The flight stops here (a separation), to go on as other bodies.
+    Stop,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -95,6 +134,8 @@ struct Run<'a> {
     /// left out.
     axis_angles_at: Option<([u64; 4], (f64, f64))>,
     ended: bool,
+    /// Where it stopped at its stop time.
+    end: Option<Resume>,
     elevation_m: f64,
 }
 
@@ -105,6 +146,20 @@ pub fn fly(
     rail_length_m: f64,
     options: &FlightOptions,
     keep: Keep,
+) -> Result<Outcome> {
+    fly_from(airframe, environment, rail_length_m, options, keep, None, f64::INFINITY)
+}
+
+/// Flies the airframe from the rail (`start` None) or from where another body's flight left
+/// it, to the ground or, when `stop_at_s` comes first, to then (the outcome's `end`).
+pub fn fly_from(
+    airframe: &dyn Airframe,
+    environment: &Environment,
+    rail_length_m: f64,
+    options: &FlightOptions,
+    keep: Keep,
+    start: Option<Resume>,
+    stop_at_s: f64,
 ) -> Result<Outcome> {
     let inclination = options.inclination_deg.to_radians();
     let heading = options.heading_deg.to_radians();
@@ -143,26 +198,44 @@ pub fn fly(
         )));
     }
 
-    let liftoff_s = find_liftoff(airframe, environment, rail_axis)?;
-    let start_mass = airframe.mass_properties(liftoff_s)?;
-    // The rocket stands on the rail with its aft end at the rail's base, the pad.
-    let rail_start = rail_axis * (length_m - start_mass.cg_m);
-    let mut y = [0.0; STATE_LEN];
-    y[0] = rail_start.x;
-    y[1] = rail_start.y;
-    y[2] = rail_start.z;
-    y[QUATERNION..QUATERNION + 4].copy_from_slice(&attitude);
+    let (liftoff_s, rail_start, y) = match &start {
+        None => {
+            let liftoff_s = find_liftoff(airframe, environment, rail_axis)?;
+            let start_mass = airframe.mass_properties(liftoff_s)?;
+            // The rocket stands on the rail with its aft end at the rail's base, the pad.
+            let rail_start = rail_axis * (length_m - start_mass.cg_m);
+            let mut y = [0.0; STATE_LEN];
+            y[0] = rail_start.x;
+            y[1] = rail_start.y;
+            y[2] = rail_start.z;
+            y[QUATERNION..QUATERNION + 4].copy_from_slice(&attitude);
+            (liftoff_s, rail_start, y)
+        }
+        Some(resume) => (resume.time_s, Vector3::zeros(), resume.state),
+    };
+    // From the rail, what is at liftoff has happened; a resumed flight handles what is at its
+    // start first.
+    let ahead = |time_s: f64| if start.is_none() { time_s > liftoff_s } else { time_s >= liftoff_s };
 
     let mut nodes = Vec::new();
     for time_s in airframe.thrust_breakpoints_s() {
-        if time_s.is_finite() && time_s > liftoff_s {
+        if time_s.is_finite() && ahead(time_s) {
             nodes.push((time_s, Node::Kink));
         }
     }
+    for (motor, time_s) in airframe.ignitions_s() {
+        if time_s.is_finite() && ahead(time_s) {
+            nodes.push((time_s, Node::Ignition(motor)));
+        }
+    }
     let burnout_s = airframe.burnout_time_s();
-    if burnout_s.is_finite() && burnout_s > liftoff_s {
+    if burnout_s.is_finite() && ahead(burnout_s) && start.as_ref().is_none_or(|r| r.burnout_s.is_none()) {
         nodes.push((burnout_s, Node::Burnout));
     }
+    if stop_at_s.is_finite() {
+        nodes.push((stop_at_s, Node::Stop));
+    }
+    let canopies_from = |index: usize| start.as_ref().map_or(CanopyState::Waiting, |r| r.canopies[index]);
     for (index, parachute) in airframe.parachutes().iter().enumerate() {
         non_negative(|| format!("parachute `{}`'s lag", parachute.name), parachute.lag_s, "s")?;
         if let Some(releaser) = parachute.released_by {
@@ -173,6 +246,14 @@ pub fn fly(
                     airframe.parachutes().len()
                 )));
             }
+        }
+        match canopies_from(index) {
+            CanopyState::Waiting => {}
+            CanopyState::Fired { opens_at_s } => {
+                nodes.push((opens_at_s, Node::Open(index)));
+                continue;
+            }
+            _ => continue,
         }
         match parachute.trigger {
             Trigger::Time { time_s } => {
@@ -190,7 +271,8 @@ pub fn fly(
             Trigger::Altitude { altitude_m } => {
                 non_negative(|| format!("parachute `{}`'s trigger altitude", parachute.name), altitude_m, "m")?;
             }
-            Trigger::Apogee => {}
+            // A staged flight gives each body its separation times; here none comes.
+            Trigger::Apogee | Trigger::LowerStageSeparation => {}
         }
     }
 
@@ -207,18 +289,32 @@ pub fn fly(
         exit_travel_m,
         canopies: vec![Canopy::Waiting; airframe.parachutes().len()],
         nodes,
-        apogee_seen: false,
+        apogee_seen: start.as_ref().is_some_and(|r| r.apogee_seen),
         keep,
         // A summary keeps no rows, and makes no room for them.
         recording: if keep == Keep::Recording { Recording::for_a_flight() } else { Recording::default() },
         extremes: RowExtremes::default(),
-        burnout_s: None,
+        burnout_s: start.as_ref().and_then(|r| r.burnout_s),
         events: Vec::new(),
         margin_less: None,
         axis_angles_at: None,
         ended: false,
+        end: None,
         elevation_m: environment.site().elevation_m,
     };
+    match start {
+        None => {
+            // A motor lit after launch but before liftoff (an air start of the only motor) is
+            // an event on the pad.
+            for (motor, time_s) in airframe.ignitions_s() {
+                if time_s <= liftoff_s {
+                    run.push_event(EventKind::Ignition, Some(motor), time_s, &y)?;
+                }
+            }
+            run.push_event(EventKind::Liftoff, None, liftoff_s, &y)?
+        }
+        Some(resume) => run.resume(resume, &y)?,
+    }
     run.integrate(liftoff_s, y)?;
     run.finish(environment)
 }
@@ -458,9 +554,49 @@ impl Run<'_> {
         best
     }
 
+    /// Takes up a body's flight where another left it: its parachutes as they were, the
+    /// equations of free flight (or the tumble's, or under canopy), its first event, and what
+    /// was due at its start.
+    fn resume(&mut self, resume: Resume, y: &StateVector) -> Result<()> {
+        for (index, canopy) in resume.canopies.iter().enumerate() {
+            self.canopies[index] = match *canopy {
+                CanopyState::Waiting => Canopy::Waiting,
+                CanopyState::Fired { .. } => Canopy::Fired,
+                CanopyState::Open { since_s } => {
+                    self.dynamics.open_canopies.push((index, since_s));
+                    Canopy::Open
+                }
+                CanopyState::Released => Canopy::Released,
+            };
+        }
+        self.dynamics.tumbling_drag_area_m2 = resume.tumbling_drag_area_m2.unwrap_or(0.0);
+        self.dynamics.coasting_nose_first = resume.tumbling_drag_area_m2.is_some() && !resume.apogee_seen;
+        let point_mass = resume.tumbling_drag_area_m2.is_some() || !self.dynamics.open_canopies.is_empty();
+        self.dynamics.phase = if point_mass { Phase::Descent } else { Phase::Free };
+        if let Some((kind, index)) = resume.event {
+            self.push_event(kind, index, resume.time_s, y)?;
+        }
+        self.handle_nodes(resume.time_s, y)?;
+        Ok(())
+    }
+
+    /// Each parachute's state, to hand on at a separation.
+    fn canopy_states(&self) -> Vec<CanopyState> {
+        let open_since = |index: usize| self.dynamics.open_canopies.iter().find(|(i, _)| *i == index).map(|(_, t)| *t);
+        let opens_at =
+            |index: usize| self.nodes.iter().find(|(_, n)| *n == Node::Open(index)).map_or(f64::INFINITY, |(t, _)| *t);
+        (0..self.canopies.len())
+            .map(|index| match self.canopies[index] {
+                Canopy::Waiting => CanopyState::Waiting,
+                Canopy::Fired => CanopyState::Fired { opens_at_s: opens_at(index) },
+                Canopy::Open => CanopyState::Open { since_s: open_since(index).unwrap_or(f64::NAN) },
+                Canopy::Released => CanopyState::Released,
+            })
+            .collect()
+    }
+
     fn integrate(&mut self, liftoff_s: f64, mut y: StateVector) -> Result<()> {
         let mut t = liftoff_s;
-        self.push_event(EventKind::Liftoff, None, t, &y)?;
         let (_, mut f) = self.evaluate(t, &y)?;
         // A millisecond: short beside the thrust's rise, so no trial stage strays far; the
         // controller lengthens it tenfold a step at most.
@@ -555,6 +691,7 @@ impl Run<'_> {
             }
             Crossing::Apogee => {
                 self.apogee_seen = true;
+                self.dynamics.coasting_nose_first = false;
                 self.push_event(EventKind::Apogee, None, t, y)?;
                 let height_m = y[2];
                 for index in 0..self.canopies.len() {
@@ -619,6 +756,20 @@ impl Run<'_> {
     /// than a bend in the thrust happened (the equations may have changed).
     fn handle_nodes(&mut self, t: f64, y: &StateVector) -> Result<bool> {
         let mut changed = false;
+        // A stop comes before anything else due then: the bodies it splits into handle that.
+        if self.nodes.iter().any(|n| n.1 == Node::Stop && n.0 <= t) {
+            self.ended = true;
+            self.end = Some(Resume {
+                time_s: t,
+                state: *y,
+                apogee_seen: self.apogee_seen,
+                burnout_s: self.burnout_s,
+                canopies: self.canopy_states(),
+                tumbling_drag_area_m2: None,
+                event: None,
+            });
+            return Ok(true);
+        }
         loop {
             let Some(position) = self.nodes.iter().position(|n| n.0 <= t) else {
                 return Ok(changed);
@@ -628,6 +779,8 @@ impl Run<'_> {
             match node {
                 Node::Kink => {}
                 Node::Burnout => self.push_event(EventKind::Burnout, None, t, y)?,
+                Node::Ignition(motor) => self.push_event(EventKind::Ignition, Some(motor), t, y)?,
+                Node::Stop => {}
                 Node::Fire(index) => self.fire(index, t, y)?,
                 Node::Open(index) => self.open(index, t, y)?,
             }
@@ -635,6 +788,19 @@ impl Run<'_> {
     }
 
     fn finish(self, environment: &Environment) -> Result<Outcome> {
+        if self.end.is_some() {
+            // Stopped at a separation: the bodies' summaries are made from their whole rows.
+            let summary = metrics::summarise(&self.recording, &self.events, Landing::unreached());
+            let envelope_flags = self.margin_less_flag().into_iter().collect();
+            return Ok(Outcome {
+                summary,
+                events: self.events,
+                envelope_flags,
+                notes: Vec::new(),
+                recording: self.recording,
+                end: self.end,
+            });
+        }
         let ground = metrics::first_event(&self.events, EventKind::GroundHit)
             .map(|e| e.sample)
             .ok_or_else(|| HprError::Integration("the flight ended without reaching the ground".into()))?;
@@ -662,6 +828,7 @@ impl Run<'_> {
                 envelope_flags: Vec::new(),
                 notes: Vec::new(),
                 recording: self.recording,
+                end: None,
             });
         }
         let mut notes = Vec::new();
@@ -678,18 +845,22 @@ impl Run<'_> {
             self.airframe.validated_mach_limit(),
             self.airframe.validated_alpha_limit_rad(),
         );
-        if let Some((slope, time_s, height)) = self.margin_less {
-            envelope_flags.push(EnvelopeFlag {
-                flag: std::borrow::Cow::Borrowed("unstable_without_margin"),
-                value: slope,
-                time_s,
-                height_above_ground_m: height,
-                message: format!(
-                    "while the motor burns the pitching moment turns the rocket away from the airflow (slope {slope:.2} per rad), where its normal forces leave no margin to give"
-                ),
-            });
-        }
+        envelope_flags.extend(self.margin_less_flag());
         let summary = metrics::summarise(&self.recording, &self.events, landing);
-        Ok(Outcome { summary, events: self.events, envelope_flags, notes, recording: self.recording })
+        Ok(Outcome { summary, events: self.events, envelope_flags, notes, recording: self.recording, end: None })
+    }
+
+    /// The `unstable_without_margin` flag, when the flight raised it.
+    fn margin_less_flag(&self) -> Option<EnvelopeFlag> {
+        let (slope, time_s, height) = self.margin_less?;
+        Some(EnvelopeFlag {
+            flag: std::borrow::Cow::Borrowed("unstable_without_margin"),
+            value: slope,
+            time_s,
+            height_above_ground_m: height,
+            message: format!(
+                "while the motor burns the pitching moment turns the rocket away from the airflow (slope {slope:.2} per rad), where its normal forces leave no margin to give"
+            ),
+        })
     }
 }

@@ -27,18 +27,18 @@ impl Airframe for Rocket {
     fn thrust_n(&self, time_s: f64) -> Result<f64> {
         let mut total = 0.0;
         for m in &self.compiled.motors {
-            total += f64::from(m.count) * m.motor.thrust_n(time_s)?;
+            total += f64::from(m.count) * m.motor.thrust_n(time_s - m.ignition_s)?;
         }
         Ok(total)
     }
 
     fn burnout_time_s(&self) -> f64 {
-        self.compiled.motors.iter().map(|m| m.motor.burn_time_s()).fold(0.0, f64::max)
+        self.compiled.motors.iter().map(|m| m.ignition_s + m.motor.burn_time_s()).fold(0.0, f64::max)
     }
 
     fn ejection_time_s(&self, motor: usize) -> Option<f64> {
         let m = self.compiled.motors.get(motor)?;
-        m.motor.delay_s().map(|delay| m.motor.burn_time_s() + delay)
+        m.motor.delay_s().map(|delay| m.ignition_s + m.motor.burn_time_s() + delay)
     }
 
     fn aerodynamics(&self, query: &AeroQuery, surfaces: &mut Vec<LiftingSurface>) -> Result<AeroCoefficients> {
@@ -87,7 +87,23 @@ impl Airframe for Rocket {
     }
 
     fn thrust_breakpoints_s(&self) -> Vec<f64> {
-        self.compiled.motors.iter().flat_map(|m| m.motor.model().breakpoints_s()).collect()
+        // A motor lit after launch starts its thrust at its ignition, a kink too.
+        let mut points: Vec<f64> = self
+            .compiled
+            .motors
+            .iter()
+            .flat_map(|m| m.motor.model().breakpoints_s().into_iter().map(move |t| t + m.ignition_s))
+            .collect();
+        points.extend(self.compiled.motors.iter().map(|m| m.ignition_s).filter(|&t| t > 0.0));
+        points
+    }
+
+    fn ignitions_s(&self) -> Vec<(usize, f64)> {
+        self.compiled.motors.iter().enumerate().map(|(k, m)| (k, m.ignition_s)).filter(|&(_, t)| t > 0.0).collect()
+    }
+
+    fn staging(&self) -> Result<Option<crate::rocket::Staging>> {
+        Rocket::staging(self)
     }
 
     fn parachutes(&self) -> &[Parachute] {

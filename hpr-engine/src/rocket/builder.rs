@@ -494,9 +494,10 @@ impl Rocket {
                 })?,
             },
             "motor_delay" => Trigger::MotorDelay { motor: options.motor },
+            "lower_stage_separation" => Trigger::LowerStageSeparation,
             _ => {
                 return Err(HprError::invalid(format!(
-                    "a parachute's trigger must be one of apogee, altitude, time, motor_delay, got `{}`",
+                    "a parachute's trigger must be one of apogee, altitude, time, motor_delay, lower_stage_separation, got `{}`",
                     options.trigger
                 )))
             }
@@ -507,6 +508,7 @@ impl Rocket {
             trigger,
             lag_s: options.lag_s,
             released_by: options.released_by,
+            stage: self.design.stages.len().saturating_sub(1),
         })
     }
 }

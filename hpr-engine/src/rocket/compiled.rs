@@ -37,6 +37,8 @@ pub(crate) struct CompiledMotor {
     pub cluster_radius_m: f64,
     pub forward_end_m: f64,
     pub nozzle_m: f64,
+    /// When it lights, s since launch (its own clock is this much behind the flight's).
+    pub ignition_s: f64,
 }
 
 /// Everything the flight asks, made once.
@@ -59,9 +61,10 @@ pub(crate) struct Compiled {
 }
 
 impl Compiled {
-    /// Resolves and checks a design.
-    pub fn new(design: &Design) -> Result<Self> {
-        let layout = Layout::new(design)?;
+    /// Resolves and checks a design; `dropped` for a stage flown on its own after it has
+    /// dropped away, whose first part need not be a nose.
+    pub fn new(design: &Design, dropped: bool) -> Result<Self> {
+        let layout = Layout::new(design, dropped)?;
         let reference_diameter_m = 2.0 * layout.max_radius_m;
         let reference_area_m2 = PI * layout.max_radius_m.powi(2);
         let mut bodies = Vec::new();
@@ -101,7 +104,7 @@ impl Compiled {
         let mut total = MassElement::ZERO;
         let mut flow = 0.0;
         for m in &self.motors {
-            let state = m.motor.state(time_s)?;
+            let state = m.motor.state(time_s - m.ignition_s)?;
             let n = f64::from(m.count);
             let offset2 = m.cluster_radius_m * m.cluster_radius_m;
             let motor = MassElement {
@@ -144,11 +147,14 @@ fn fin_sets(design: &Design, layout: &Layout) -> Result<Vec<FinSetAero>> {
 }
 
 fn place_motors(design: &Design, layout: &Layout) -> Result<Vec<CompiledMotor>> {
+    // A motor whose ignition waits on a stage not added yet lights at launch until the stage is
+    // there: the flight works the times out again and refuses what it cannot fly.
+    let ignitions_s = super::staging::ignition_times_s(design).unwrap_or_else(|_| vec![0.0; design.motors.len()]);
     design
         .motors
         .iter()
         .enumerate()
-        .map(|(k, MountedMotor { mount, motor, nozzle_m })| {
+        .map(|(k, MountedMotor { mount, motor, nozzle_m, .. })| {
             let mount_part = design.components.get(*mount);
             let Some(ComponentKind::InnerTube(tube)) = mount_part.map(|c| &c.kind) else {
                 return Err(HprError::invalid(format!(
@@ -178,6 +184,7 @@ fn place_motors(design: &Design, layout: &Layout) -> Result<Vec<CompiledMotor>> 
                 cluster_radius_m: mm.cluster_radius_m,
                 forward_end_m: nozzle - motor.length_m(),
                 nozzle_m: nozzle,
+                ignition_s: ignitions_s[k],
             })
         })
         .collect()
@@ -204,6 +211,14 @@ fn drag_build_up(
             o.overrides_subcomponents && o.cd.is_some()
         })
     };
+    // A stage flown alone after it dropped may begin with a tube: its open front faces the
+    // flow as a forward step (a nose's front is a point, and adds none).
+    if let Some(first) = bodies.first() {
+        let front = PI * first.section.r_fore_m.powi(2);
+        if front > 1e-12 {
+            out.steps_m2.push(front);
+        }
+    }
     for (n, body) in bodies.iter().enumerate() {
         let c = &design.components[body.component];
         let s = &body.section;

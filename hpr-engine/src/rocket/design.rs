@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::component::Component;
+use super::stages::{Ignition, Stage};
 use crate::airframe::Parachute;
 use crate::motor::Motor;
 
@@ -18,6 +19,9 @@ pub struct MountedMotor {
     /// overhang (for designs that give motor positions directly, as RocketPy's do).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub nozzle_m: Option<f64>,
+    /// When it lights (at launch by default).
+    #[serde(default, skip_serializing_if = "Ignition::is_at_launch")]
+    pub ignition: Ignition,
 }
 
 /// Overrides of the whole structure without its motors, as RocketPy's `mass`, `inertia` and
@@ -49,7 +53,7 @@ pub struct Design {
     pub diameter_m: f64,
     /// The parts, nose first.
     pub components: Vec<Component>,
-    /// The motors, all lit at launch.
+    /// The motors, each lit at its ignition.
     #[serde(default)]
     pub motors: Vec<MountedMotor>,
     /// The recovery devices, in order.
@@ -68,6 +72,9 @@ pub struct Design {
     /// What reading a design file said (warnings, parts not flown), in order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub notes: Vec<String>,
+    /// The stages, top first (none: the rocket is one stage).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub stages: Vec<Stage>,
 }
 
 fn yes() -> bool {
@@ -86,6 +93,7 @@ impl PartialEq for Design {
             && self.body_lift == other.body_lift
             && self.configuration == other.configuration
             && self.notes == other.notes
+            && self.stages == other.stages
             && chutes(self) == chutes(other)
     }
 }

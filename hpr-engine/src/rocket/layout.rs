@@ -42,7 +42,9 @@ fn attached_length(kind: &ComponentKind, geometry: Option<&FinGeometry>) -> f64 
 }
 
 impl Layout {
-    pub fn new(design: &Design) -> Result<Self> {
+    /// Places every part; `dropped` for a stage flown alone, whose first part may be a body
+    /// tube or a transition.
+    pub fn new(design: &Design, dropped: bool) -> Result<Self> {
         let radius = design.diameter_m / 2.0;
         let n = design.components.len();
         let mut extents = vec![(0.0, 0.0); n];
@@ -54,13 +56,13 @@ impl Layout {
         let mut max_radius: f64 = 0.0;
         match design.components.first() {
             Some(Component { kind: ComponentKind::Nose(_), .. }) => {}
-            Some(other) => {
+            Some(other) if !(dropped && other.kind.is_body()) => {
                 return Err(HprError::invalid(format!(
                     "a rocket's first part must be its nose, got the {}",
                     label(other, 0)
                 )))
             }
-            None => {}
+            _ => {}
         }
         for (i, c) in design.components.iter().enumerate() {
             let name = label(c, i);

@@ -30,7 +30,10 @@ mod json;
 mod layout;
 pub mod shape;
 mod stability;
+pub mod stages;
+mod staging;
 mod structure;
+mod tumbling;
 
 use std::sync::Arc;
 
@@ -49,6 +52,8 @@ pub use design::{Design, MountedMotor, RocketOverrides};
 pub use dispersed::DispersedParts;
 pub use shape::{normalise_choice, NoseShape, Profile};
 pub use stability::Margin;
+pub use stages::{Ignition, IgnitionEvent, Separation, SeparationEvent, Stage};
+pub use staging::{DroppedBody, StackSegment, Staging};
 
 use crate::aero::drag::DragBreakdown;
 use crate::airframe::{LiftingSurface, MassProperties, Parachute};
@@ -84,13 +89,21 @@ impl Rocket {
             body_lift: true,
             configuration: None,
             notes: Vec::new(),
+            stages: Vec::new(),
         })
     }
 
     /// A rocket from a whole design, checked.
     pub fn from_design(design: Design) -> Result<Self> {
         hpr_api::require_positive("a rocket's diameter", design.diameter_m, "m")?;
-        let compiled = Compiled::new(&design)?;
+        let compiled = Compiled::new(&design, false)?;
+        Ok(Self { design: Arc::new(design), compiled: Arc::new(compiled) })
+    }
+
+    /// A stage that has dropped away, whose first part is a body tube or a transition, not a
+    /// nose: flown as a tumbling body, its mass properties and outline are all it needs.
+    pub(crate) fn from_dropped_design(design: Design) -> Result<Self> {
+        let compiled = Compiled::new(&design, true)?;
         Ok(Self { design: Arc::new(design), compiled: Arc::new(compiled) })
     }
 
@@ -104,7 +117,7 @@ impl Rocket {
     pub fn update<T>(&mut self, change: impl FnOnce(&mut Design) -> Result<T>) -> Result<T> {
         let mut design = Design::clone(&self.design);
         let value = change(&mut design)?;
-        let compiled = Compiled::new(&design)?;
+        let compiled = Compiled::new(&design, false)?;
         self.design = Arc::new(design);
         self.compiled = Arc::new(compiled);
         Ok(value)
@@ -188,7 +201,7 @@ impl Rocket {
     /// index.
     pub fn add_motor(&mut self, mount: usize, motor: Motor, nozzle_m: Option<f64>) -> Result<usize> {
         self.update(|design| {
-            design.motors.push(MountedMotor { mount, motor, nozzle_m });
+            design.motors.push(MountedMotor { mount, motor, nozzle_m, ignition: Ignition::default() });
             Ok(design.motors.len() - 1)
         })
     }
@@ -206,7 +219,7 @@ impl Rocket {
             })?;
         self.update(|design| {
             design.motors.retain(|m| m.mount != mount);
-            design.motors.push(MountedMotor { mount, motor, nozzle_m: None });
+            design.motors.push(MountedMotor { mount, motor, nozzle_m: None, ignition: Ignition::default() });
             Ok(())
         })
     }
@@ -268,7 +281,8 @@ impl Rocket {
 
     /// The dry rocket: the structure and the motors' burnt-out casings.
     pub fn dry_mass_properties(&self) -> Result<MassElement> {
-        let burnt_out = self.compiled.motors.iter().map(|m| m.motor.burn_time_s()).fold(0.0, f64::max) + 1.0;
+        let burnt_out =
+            self.compiled.motors.iter().map(|m| m.ignition_s + m.motor.burn_time_s()).fold(0.0, f64::max) + 1.0;
         let (motors, _) = self.compiled.motors_mass(burnt_out)?;
         Ok(MassElement::sum([self.compiled.structure, motors]))
     }
@@ -409,7 +423,7 @@ fn check_parachute(parachute: &Parachute, design: &Design) -> Result<()> {
                 )));
             }
         }
-        crate::airframe::Trigger::Apogee => {}
+        crate::airframe::Trigger::Apogee | crate::airframe::Trigger::LowerStageSeparation => {}
     }
     Ok(())
 }

@@ -137,6 +137,7 @@ impl TestBody {
             trigger,
             lag_s,
             released_by: None,
+            stage: 0,
         });
         self
     }

@@ -5,8 +5,9 @@
 use super::document::DataBranch;
 
 /// English name, then the Portuguese one, of each column hpr reads.
-const TRANSLATIONS: [(&str, &str); 10] = [
+const TRANSLATIONS: [(&str, &str); 11] = [
     ("Time", "Tempo"),
+    ("Altitude", "Altitude"),
     ("Thrust", "Impulso"),
     ("Mass", "Massa."),
     ("Propellant mass", "Massa do propelente"),

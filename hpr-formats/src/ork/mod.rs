@@ -25,6 +25,7 @@ mod pod_mass;
 mod read_components;
 mod read_simulations;
 mod recovery;
+mod stages;
 mod stored_motor;
 mod to_rocket;
 mod values;

@@ -32,9 +32,7 @@ pub(crate) fn device_trigger(deployment: &Deployment, charge: Option<usize>) -> 
             Some(motor) => DeviceTrigger::Flies(Trigger::MotorDelay { motor }, delay),
             None => DeviceTrigger::Never("it opens at an ejection charge and its stage's motors have none (plugged)".into()),
         },
-        DeployEvent::LowerStageSeparation => {
-            DeviceTrigger::Never("it opens when the stage below separates, and hpr flies the stages as one".into())
-        }
+        DeployEvent::LowerStageSeparation => DeviceTrigger::Flies(Trigger::LowerStageSeparation, delay),
         DeployEvent::Never => DeviceTrigger::Never("its event is never".into()),
         DeployEvent::Other(event) => {
             DeviceTrigger::Unsupported(format!("expected a deployment event hpr flies (launch, ejection, apogee, altitude, lowerstageseparation, never), found `{event}`"))

@@ -43,6 +43,8 @@ pub struct Comparison {
     /// The motors missing from hpr's catalogue that flew from the thrust and masses a stored
     /// simulation of the file recorded: such a flight's mass is OpenRocket's, not hpr's.
     pub stored_thrust_motors: Vec<String>,
+    /// Each body of a staged flight against OpenRocket's branch for it (empty for one body).
+    pub bodies: Vec<super::BodyComparison>,
 }
 
 impl Comparison {
@@ -147,5 +149,6 @@ pub fn fly_stored_simulation(document: &OrkDocument, simulation: &OrkSimulation)
         hpr,
         notes: rocket.notes().to_vec(),
         stored_thrust_motors: design.motors_from_stored_thrust.clone(),
+        bodies: super::compare_bodies(&flight, &data),
     })
 }

@@ -5,11 +5,13 @@
 //! `cargo run -p hpr-validation --release --bin conformance [FOLDER...]` writes
 //! `validation/reports/conformance.md`.
 
+mod bodies;
 mod fly;
 mod report;
 
 use std::path::{Path, PathBuf};
 
+pub use bodies::{compare_bodies, BodyComparison, BodyValues};
 pub use fly::{fly_stored_simulation, Comparison, Values};
 pub use report::{summary, write_markdown, ApogeeStatistics, Summary};
 

@@ -247,6 +247,7 @@ pub fn write_markdown(results: &[FileResult], folders: &[String], command: &str)
         cell(s.apogee_catalogue.median_abs_pc, 2),
         cell(s.apogee_catalogue.p90_abs_pc, 2)
     );
+    write_bodies(&mut out, results);
     let _ = writeln!(out, "{}", include_str!("findings.md"));
     let _ = writeln!(out, "## Files\n");
     let _ = writeln!(out, "| file | simulation | configuration | lit at launch | result | mass kg | CG m | CP m | stability cal | apogee m | max speed m/s | time to apogee s | ground hit m/s | CD at top speed |");
@@ -305,6 +306,66 @@ pub fn write_markdown(results: &[FileResult], folders: &[String], command: &str)
     out
 }
 
+/// The staged flights' bodies, each against the branch OpenRocket stored for it, and how many
+/// sustainers (the bodies that carry the nose) reach an apogee within 5% of OpenRocket's.
+fn write_bodies(out: &mut String, results: &[FileResult]) {
+    let mut lines = Vec::new();
+    let (mut sustainers, mut within_5pc) = (0, 0);
+    for file in results {
+        for row in &file.rows {
+            let Outcome::Compared(c) = &row.outcome else { continue };
+            for (n, body) in c.bodies.iter().enumerate() {
+                let o = body.openrocket.unwrap_or_default();
+                let h = body.hpr;
+                if n == 0 {
+                    if let Some(pc) = difference_pc(h.apogee_m, o.apogee_m) {
+                        sustainers += 1;
+                        within_5pc += usize::from(pc.abs() <= 5.0);
+                    }
+                }
+                let stored = if body.openrocket.is_some() { "" } else { " (no branch stored)" };
+                lines.push(format!(
+                    "| {} | {} | {}{stored} | {} | {} | {} | {} | {} |",
+                    escape(&file.path),
+                    escape(&row.simulation),
+                    escape(&body.name),
+                    pair(h.apogee_m, o.apogee_m, 1),
+                    pair(h.max_speed_m_s, o.max_speed_m_s, 1),
+                    pair(h.apogee_time_s, o.apogee_time_s, 2),
+                    pair(h.flight_time_s, o.flight_time_s, 1),
+                    pair(h.ground_hit_speed_m_s, o.ground_hit_speed_m_s, 2),
+                ));
+            }
+        }
+    }
+    if lines.is_empty() {
+        return;
+    }
+    let _ = writeln!(out, "## Staged flights, body by body\n");
+    let _ = writeln!(
+        out,
+        "Each body of a staged flight (the stack's top first, then the stages below it, top down) against the \
+         branch OpenRocket stored for it, read from the branch's rows: the highest altitude and its time, the top \
+         speed, the last row's time and speed. A dropped stage flies in hpr as a point mass: nose first under its own \
+         zero-lift drag up to its apogee, then under OpenRocket's tumbling drag area until its own recovery opens \
+         (the book's Stages chapter).\n"
+    );
+    let _ = writeln!(
+        out,
+        "- sustainers (the body with the nose) whose apogee is within 5% of OpenRocket's: {}\n",
+        share(within_5pc, sustainers)
+    );
+    let _ = writeln!(
+        out,
+        "| file | simulation | body | apogee m | max speed m/s | time to apogee s | flight time s | ground hit m/s |"
+    );
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+    for line in lines {
+        let _ = writeln!(out, "{line}");
+    }
+    let _ = writeln!(out);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -330,7 +391,13 @@ mod tests {
     fn flown(mass_kg: f64, apogee_m: f64, stored_thrust_motors: Vec<String>) -> Outcome {
         let openrocket = Values { mass_kg: Some(1.0), cg_m: Some(1.0), apogee_m: Some(100.0), ..Values::default() };
         let hpr = Values { mass_kg: Some(mass_kg), cg_m: Some(1.0), apogee_m: Some(apogee_m), ..Values::default() };
-        Outcome::Compared(Box::new(Comparison { openrocket, hpr, notes: Vec::new(), stored_thrust_motors }))
+        Outcome::Compared(Box::new(Comparison {
+            openrocket,
+            hpr,
+            notes: Vec::new(),
+            stored_thrust_motors,
+            bodies: Vec::new(),
+        }))
     }
 
     #[test]

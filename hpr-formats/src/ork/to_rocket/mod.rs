@@ -353,7 +353,7 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
             document.creator.as_deref().unwrap_or("an unknown program")
         ));
     }
-    let (active_axial, bottom_stage) = stack::active_stages(&stages, config_id, &mut notes, &context)?;
+    let (active_axial, bottom_stage, mut stage_plan) = stack::active_stages(&stages, config_id, &mut notes, &context)?;
     let (entries, max_radius_m) = stack::body_entries(&active_axial, &context)?;
 
     let mut builder = Builder {
@@ -368,6 +368,7 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
             body_lift: true,
             configuration: label.clone(),
             notes: Vec::new(),
+            stages: Vec::new(),
         },
         notes,
         mounts: Vec::new(),
@@ -377,7 +378,7 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
         solid_host: false,
     };
 
-    let cd_override = stack::build_stack(&mut builder, &active_axial, &entries, &context)?;
+    let cd_override = stack::build_stack(&mut builder, &active_axial, &entries, &mut stage_plan, &context)?;
     match document.rocket.reference {
         super::document::ReferenceType::Maximum => {}
         _ => builder.note("the file's reference diameter is not the largest; hpr's coefficients use the largest body diameter (the forces are the same)"),
@@ -385,10 +386,12 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
 
     let motors_from_stored_thrust =
         motors::add_motors(&mut builder, document, options, bottom_stage, config_id, &context)?;
-    recovery_devices::add_recovery(&mut builder, options, &context)?;
+    let stage_numbers: Vec<u32> = active_axial.iter().map(|s| s.number).collect();
+    recovery_devices::add_recovery(&mut builder, options, &stage_numbers, &context)?;
 
     let mut design = builder.design;
     design.notes = builder.notes;
+    design.stages = stage_plan;
     let rocket = Rocket::from_design(design).map_err(|error| match error {
         HprError::InvalidInput(message) => HprError::InvalidInput(context(message)),
         other => other,

@@ -8,10 +8,9 @@ use hpr_engine::motor::Motor;
 use hpr_engine::rocket::{ComponentKind as RKind, MountedMotor};
 
 use super::{where_, Builder, OrkFlightOptions};
-use crate::ork::configuration::{ignition_verdict, IgnitionVerdict};
 use crate::ork::document::{OrkComponent, OrkDocument};
 
-/// Puts the configuration's motors lit at launch in their mounts: the motor given, else each
+/// Puts the configuration's motors in their mounts, each with its ignition: the motor given, else each
 /// from the catalogue, else (for motors the catalogue lacks) from a stored simulation's thrust.
 /// Returns the names of the motors flown from a stored simulation.
 pub(super) fn add_motors(
@@ -24,28 +23,24 @@ pub(super) fn add_motors(
 ) -> Result<Vec<String>> {
     let mut missing = Vec::new();
     let mut unresolved = Vec::new();
+    let mut unresolved_ignitions = Vec::new();
     let mut first_error = None;
     let mounts = builder.mounts.clone();
     for (index, component, stage) in &mounts {
         let Some(mount) = &component.motor_mount else { continue };
         let Some(id) = config_id else { continue };
         let Some(ork_motor) = mount.motor(id) else { continue };
-        let ignition = mount.ignition_for(id);
-        match ignition_verdict(&ignition.event, ignition.delay_s, *stage == bottom_stage) {
-            IgnitionVerdict::AtLaunch => {}
-            IgnitionVerdict::Never => {
-                builder.note(format!("{}: its motor {} never lights in this configuration", where_(component), ork_motor.designation));
-                continue;
-            }
-            IgnitionVerdict::Later(when) => {
-                return Err(HprError::Unsupported(context(format!(
-                    "the motor {} {} in {} (stage {stage}) lights at {when}, not at launch; hpr flies only motors lit at launch",
-                    ork_motor.manufacturer,
-                    ork_motor.designation,
-                    where_(component)
-                ))))
-            }
-        }
+        let written = mount.ignition_for(id);
+        let ignition = crate::ork::stages::ignition(&written.event, written.delay_s, *stage == bottom_stage)
+            .map_err(|error| HprError::Unsupported(context(format!("{}: {error}", where_(component)))))?;
+        let Some(ignition) = ignition else {
+            builder.note(format!(
+                "{}: its motor {} never lights in this configuration",
+                where_(component),
+                ork_motor.designation
+            ));
+            continue;
+        };
         let motor = match &options.motor_override {
             Some(motor) => motor.clone(),
             None => match crate::catalog::find_for_design(
@@ -59,12 +54,13 @@ pub(super) fn add_motors(
                     missing.push(format!("{} {}", ork_motor.manufacturer, ork_motor.designation));
                     first_error.get_or_insert(error.to_string());
                     unresolved.push((*index, *component, ork_motor));
+                    unresolved_ignitions.push(ignition);
                     continue;
                 }
             },
         };
         widen_for(builder, *index, &motor, component);
-        builder.design.motors.push(MountedMotor { mount: *index, motor, nozzle_m: None });
+        builder.design.motors.push(MountedMotor { mount: *index, motor, nozzle_m: None, ignition });
     }
     let mut from_stored_thrust = Vec::new();
     if !missing.is_empty() {
@@ -84,10 +80,10 @@ pub(super) fn add_motors(
                 first_error.unwrap_or_default()
             ))));
         };
-        for (index, component, ork_motor) in &unresolved {
+        for ((index, component, ork_motor), ignition) in unresolved.iter().zip(&unresolved_ignitions) {
             let motor = recovered.motor.with_delay(ork_motor.delay_s)?;
             widen_for(builder, *index, &motor, component);
-            builder.design.motors.push(MountedMotor { mount: *index, motor, nozzle_m: None });
+            builder.design.motors.push(MountedMotor { mount: *index, motor, nozzle_m: None, ignition: *ignition });
         }
         builder.note(recovered.note);
         from_stored_thrust.push(recovered.name);
@@ -101,7 +97,12 @@ pub(super) fn add_motors(
                 )));
             };
             builder.note(format!("the motor given, {}, is flown in {}", given.designation(), where_(component)));
-            builder.design.motors.push(MountedMotor { mount: *index, motor: given.clone(), nozzle_m: None });
+            builder.design.motors.push(MountedMotor {
+                mount: *index,
+                motor: given.clone(),
+                nozzle_m: None,
+                ignition: Default::default(),
+            });
         } else {
             builder.note(format!(
                 "the motor given, {}, is flown in place of the file's in every mount of this configuration ({count})",

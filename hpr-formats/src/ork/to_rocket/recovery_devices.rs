@@ -10,6 +10,7 @@ use crate::ork::recovery::{device_model, device_trigger, DeviceTrigger};
 pub(super) fn add_recovery(
     builder: &mut Builder<'_>,
     options: &OrkFlightOptions,
+    stage_numbers: &[u32],
     context: &dyn Fn(String) -> String,
 ) -> Result<()> {
     let devices = builder.devices.clone();
@@ -40,6 +41,12 @@ pub(super) fn add_recovery(
                     trigger,
                     lag_s,
                     released_by: None,
+                    // A device of a rocket in stages flies with its stage's body.
+                    stage: if stage_numbers.len() > 1 {
+                        stage_numbers.iter().position(|n| *n == stage).unwrap_or(0)
+                    } else {
+                        0
+                    },
                 });
             }
             DeviceTrigger::Never(why) => {

@@ -25,14 +25,15 @@ struct Stack {
     pending_shoulders: Vec<(String, RKind)>,
 }
 
-/// The active axial stages of this configuration and the number of the bottom one; the stages
-/// left out and the separations hpr does not fly are noted, a separation under power refused.
+/// The active axial stages of this configuration, the number of the bottom one and, for more
+/// than one, each stage's name and separation (its first part set by [`build_stack`]); the
+/// stages left out are noted, a separation hpr does not fly refused.
 pub(super) fn active_stages<'s, 'a>(
     stages: &'s [NumberedStage<'a>],
     config_id: Option<&str>,
     notes: &mut Vec<String>,
     context: &dyn Fn(String) -> String,
-) -> Result<(Vec<&'s NumberedStage<'a>>, u32)> {
+) -> Result<(Vec<&'s NumberedStage<'a>>, u32, Vec<r::Stage>)> {
     let active_axial: Vec<_> = stages.iter().filter(|s| s.stage.kind == K::Stage && s.active).collect();
     if active_axial.is_empty() {
         return Err(HprError::invalid(context("expected at least one active stage, found none".into())));
@@ -44,31 +45,24 @@ pub(super) fn active_stages<'s, 'a>(
         }
     }
 
-    // Separations: hpr flies one stack; a separation while motors burn changes the flight too
-    // much to ignore, any other is noted.
+    // Several active stages fly as a stack that splits at each separation (the top one's is
+    // never: nothing is above it); each stage's first part is set as the stack is built.
     let top_active = active_axial.iter().map(|s| s.number).min().unwrap_or(0);
-    for stage in stages.iter().filter(|s| s.active && s.number != top_active) {
-        let Some(settings) = &stage.stage.separation else { continue };
-        let separation = match config_id {
-            Some(id) => settings.for_configuration(id),
-            None => &settings.default,
-        };
-        match separation.event.as_str() {
-                "never" => {}
-                "launch" | "ignition" => {
-                    return Err(HprError::Unsupported(context(format!(
-                        "stage `{}` (line {}) separates at {} while its motors burn; hpr cannot fly a stage separation under power",
-                        stage.stage.name, stage.stage.line, separation.event
-                    ))))
-                }
-                event => notes.push(format!(
-                    "stage `{}` would separate at {event}{}; hpr flies the stack as one body, so nothing drops away",
-                    stage.stage.name,
-                    if separation.delay_s > 0.0 { format!(" plus {} s", separation.delay_s) } else { String::new() }
-                )),
-            }
+    let mut stage_plan: Vec<r::Stage> = Vec::new();
+    if active_axial.len() > 1 {
+        for stage in &active_axial {
+            let separation = if stage.number == top_active {
+                r::Separation { event: r::SeparationEvent::Never, delay_s: 0.0 }
+            } else {
+                crate::ork::stages::separation(stage.stage, config_id).map_err(|error| match error {
+                    HprError::Unsupported(message) => HprError::Unsupported(context(message)),
+                    other => other,
+                })?
+            };
+            stage_plan.push(r::Stage { name: stage.stage.name.clone(), first_component: 0, separation });
+        }
     }
-    Ok((active_axial, bottom_stage))
+    Ok((active_axial, bottom_stage, stage_plan))
 }
 
 /// The body parts of the active axial stages, nose to tail, with their radii resolved, and the
@@ -110,13 +104,17 @@ pub(super) fn build_stack<'a>(
     builder: &mut Builder<'a>,
     active_axial: &[&NumberedStage<'a>],
     entries: &[BodyEntry<'a>],
+    stage_plan: &mut [r::Stage],
     context: &dyn Fn(String) -> String,
 ) -> Result<Option<f64>> {
     let mut stack = Stack { cursor_m: 0.0, previous_body: None, pending_shoulders: Vec::new() };
     let mut cd_override = None;
     let mut index_in_entries = 0;
-    for stage in active_axial {
+    for (stage_index, stage) in active_axial.iter().enumerate() {
         builder.stage_number = stage.number;
+        if let Some(planned) = stage_plan.get_mut(stage_index) {
+            planned.first_component = builder.design.components.len();
+        }
         let stage_front_m = stack.cursor_m;
         for child in &stage.stage.children {
             let entry = &entries[index_in_entries];

@@ -1,0 +1,182 @@
+//! Staged flights: the stack splits at each separation, every body flies to its own landing;
+//! the plans that cannot be flown are refused naming the stage.
+
+use hpr_api::HprError;
+use hpr_engine::flight::{Body, EventKind, Flight};
+use hpr_engine::rocket::{Ignition, IgnitionEvent, Rocket, Separation, SeparationEvent, TubeOptions};
+use hpr_formats::example;
+
+fn fly(rocket: &Rocket) -> hpr_api::Result<Flight> {
+    hpr_models::link();
+    Flight::new(rocket, &example::environment()?, example::RAIL_LENGTH_M, example::flight_options())
+}
+
+fn event(body: &Body, kind: EventKind) -> &hpr_engine::flight::Event {
+    body.events.iter().find(|e| e.kind == kind).unwrap_or_else(|| panic!("{} has no {}", body.name, kind.name()))
+}
+
+#[test]
+fn a_two_stage_rocket_flies_each_body_to_its_own_landing() {
+    let rocket = example::two_stage_rocket().unwrap();
+    let flight = fly(&rocket).unwrap();
+    let [top, booster] = flight.bodies() else { panic!("two bodies, got {}", flight.bodies().len()) };
+    assert_eq!((top.name.as_str(), booster.name.as_str()), ("sustainer", "booster"));
+    // The booster's H54 burns out at 3.5 s; the sustainer's lights then and the booster drops.
+    let burnout_s = rocket.motors()[1].motor.burn_time_s();
+    assert_eq!(booster.separation_time_s, Some(burnout_s));
+    assert_eq!(event(top, EventKind::Separation).time_s, burnout_s);
+    assert_eq!(event(top, EventKind::Ignition).time_s, burnout_s);
+    assert_eq!(event(booster, EventKind::Burnout).time_s, burnout_s);
+    // Each body comes down on its own, named in its landing, and its last event is its ground hit.
+    for body in [top, booster] {
+        assert_eq!(body.events.last().map(|e| e.kind), Some(EventKind::GroundHit), "{}", body.name);
+        assert_eq!(body.summary.landing.body.as_deref(), Some(body.name.as_str()));
+        assert!(body.events.iter().any(|e| e.kind == EventKind::Deployment), "{}'s parachute opened", body.name);
+    }
+    assert_eq!(flight.landing().body.as_deref(), Some("sustainer"));
+    assert_eq!(flight.apogee_m(), top.summary.apogee_m);
+    // The booster coasts up a little after it drops, tumbling, and lands long before the sustainer.
+    assert!(
+        booster.summary.apogee_m > event(booster, EventKind::Separation).sample.get("height_above_ground_m").unwrap()
+    );
+    assert!(booster.summary.apogee_m < 0.5 * top.summary.apogee_m);
+    assert!(booster.summary.landing.time_s < 0.5 * top.summary.landing.time_s);
+    // On a booster the sustainer flies far higher than from the pad alone.
+    let alone = example::fly().unwrap();
+    assert!(top.summary.apogee_m > 1.4 * alone.apogee_m(), "{} vs {}", top.summary.apogee_m, alone.apogee_m());
+    // The same flight bit for bit.
+    assert_eq!(fly(&rocket).unwrap().to_json().unwrap(), flight.to_json().unwrap());
+}
+
+#[test]
+fn the_split_keeps_the_stacks_mass_and_momentum() {
+    let rocket = example::two_stage_rocket().unwrap();
+    let flight = fly(&rocket).unwrap();
+    let [top, booster] = flight.bodies() else { panic!() };
+    let at = event(top, EventKind::Separation).time_s;
+    // The stack's last row, just before the split, is the booster's too.
+    let stack = top.recording.rows().iter().find(|row| row.0[0] == at).unwrap();
+    let up = event(top, EventKind::Separation).sample;
+    let down = event(booster, EventKind::Separation).sample;
+    let mass = |row: &hpr_engine::flight::Sample| row.get("mass_kg").unwrap();
+    assert!((mass(stack) - mass(&up) - mass(&down)).abs() < 1e-12 * mass(stack), "the masses add up");
+    for axis in ["velocity_east_m_s", "velocity_north_m_s", "velocity_up_m_s"] {
+        let momentum = |row: &hpr_engine::flight::Sample| mass(row) * row.get(axis).unwrap();
+        let before = momentum(stack);
+        let after = momentum(&up) + momentum(&down);
+        assert!((before - after).abs() < 1e-9 * before.abs().max(1.0), "{axis}: {before} vs {after}");
+    }
+}
+
+#[test]
+fn a_rocket_of_one_stage_is_one_body_and_its_record_has_no_bodies() {
+    let flight = example::fly().unwrap();
+    assert!(flight.bodies().is_empty());
+    assert!(!flight.to_json().unwrap().contains("\"bodies\""));
+    assert_eq!(flight.landing().body, None);
+}
+
+#[test]
+fn an_air_start_lights_its_motor_after_its_delay() {
+    let mut rocket = example::rocket().unwrap();
+    rocket.set_ignition(0, Ignition { event: IgnitionEvent::Launch, delay_s: 0.5 }).unwrap();
+    let flight = fly(&rocket).unwrap();
+    let [lit, liftoff] = &flight.events()[..2] else { panic!() };
+    assert_eq!((lit.kind, lit.time_s, lit.index), (EventKind::Ignition, 0.5, Some(0)));
+    assert_eq!(liftoff.kind, EventKind::Liftoff);
+    assert!(liftoff.time_s > 0.5, "it lifts off once the motor lights, at {}", liftoff.time_s);
+    assert!(flight.bodies().is_empty());
+}
+
+fn refused(rocket: &Rocket) -> String {
+    match fly(rocket) {
+        Err(HprError::InvalidInput(message)) => message,
+        other => panic!("expected a refusal, got {other:?}"),
+    }
+}
+
+#[test]
+fn plans_that_cannot_fly_are_refused_naming_the_stage() {
+    // A motor lit at the burnout of the stage below, with none below.
+    let mut rocket = example::rocket().unwrap();
+    rocket.set_ignition(0, Ignition { event: IgnitionEvent::BurnoutBelow, delay_s: 0.0 }).unwrap();
+    assert_eq!(
+        refused(&rocket),
+        "motor 0 (H54) in the rocket lights at the burnout of the stage below, but the rocket is the bottom stage"
+    );
+    // A stage below with no motor to burn out.
+    rocket.add_stage("booster").unwrap();
+    rocket.add_tube(0.3, 0.00115, "kraft_phenolic", TubeOptions::default()).unwrap();
+    assert_eq!(
+        refused(&rocket),
+        "motor 0 (H54) in stage `sustainer` lights at the burnout of the stage below, but stage `booster` has no motor"
+    );
+    // The top stage has nothing above it to separate from.
+    let staged = example::two_stage_rocket().unwrap();
+    let mut top = staged.clone();
+    assert_eq!(
+        top.separate("sustainer", Separation { event: SeparationEvent::Burnout, delay_s: 0.0 })
+            .unwrap_err()
+            .to_string(),
+        "stage `sustainer` is the top stage, with nothing above it to separate from; separate a stage below it"
+    );
+    // A stage that drops before its motor has burnt out.
+    let mut early = staged.clone();
+    early.separate("booster", Separation { event: SeparationEvent::Launch, delay_s: 1.0 }).unwrap();
+    assert_eq!(
+        refused(&early),
+        "motor 1 (H54) in stage `booster` burns from 0.000 s to 3.500 s, but the stage drops away at 1.000 s; a dropped stage flies without thrust, so its motors must have burnt out"
+    );
+    // A stage with no parts.
+    let mut empty = example::rocket().unwrap();
+    empty.add_stage("booster").unwrap();
+    assert_eq!(
+        empty.add_stage("second booster").unwrap_err().to_string(),
+        "stage `booster` has no parts; add a body part to it before adding stage `second booster`"
+    );
+    assert_eq!(refused(&empty), "stage `booster` has no parts; add a body part to it");
+    // A separation of a stage that never lets go flies as one stack to the ground.
+    let mut never = staged;
+    never.separate("booster", Separation { event: SeparationEvent::Never, delay_s: 0.0 }).unwrap();
+    let flight = fly(&never).unwrap();
+    assert_eq!(flight.bodies().len(), 1);
+    assert!(flight.events().iter().all(|e| e.kind != EventKind::Separation));
+}
+
+#[test]
+fn a_staged_design_reads_back_from_its_json_to_the_same_flight() {
+    let rocket = example::two_stage_rocket().unwrap();
+    let json = rocket.design_json().unwrap();
+    assert!(json.contains("\"burnout_below\"") && json.contains("\"stages\""), "{json}");
+    let back = Rocket::from_json(&json).unwrap();
+    assert_eq!(back, rocket);
+    assert_eq!(fly(&back).unwrap().to_json().unwrap(), fly(&rocket).unwrap().to_json().unwrap());
+}
+
+#[test]
+fn a_monte_carlo_of_a_staged_rocket_flies_every_input_scattered() {
+    use hpr_engine::monte_carlo::{Dispersion, MonteCarlo, MonteCarloOptions};
+    hpr_models::link();
+    let dispersion = Dispersion {
+        mass_sd_fraction: 0.02,
+        cg_sd_m: 0.01,
+        drag_sd_fraction: 0.05,
+        impulse_sd_fraction: 0.03,
+        burn_time_sd_fraction: 0.03,
+        delay_sd_s: 0.5,
+        wind_sd_fraction: 0.25,
+        wind_from_sd_deg: 15.0,
+        inclination_sd_deg: 1.0,
+        heading_sd_deg: 5.0,
+        deployment_lag_sd_s: 0.2,
+    };
+    let options = MonteCarloOptions { runs: 6, seed: 14, dispersion, flight: example::flight_options() };
+    let rocket = example::two_stage_rocket().unwrap();
+    let run = MonteCarlo::run(&rocket, &example::environment().unwrap(), example::RAIL_LENGTH_M, &options).unwrap();
+    assert_eq!((run.flown(), run.failed()), (6, 0), "{}", run.to_csv());
+    // The sustainer's apogees scatter about the nominal staged flight's.
+    let nominal = fly(&rocket).unwrap().apogee_m();
+    let apogees = run.column("apogee_m").unwrap();
+    assert!(apogees.iter().all(|a| (a / nominal - 1.0).abs() < 0.25), "{apogees:?} about {nominal}");
+    assert!(apogees.windows(2).any(|w| w[0] != w[1]));
+}

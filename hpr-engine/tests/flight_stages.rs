@@ -1,6 +1,8 @@
 //! Staged flights: the stack splits at each separation, every body flies to its own landing;
 //! the plans that cannot be flown are refused naming the stage.
 
+#![allow(clippy::unwrap_used)] // tests may unwrap: a failure is the message
+
 use hpr_api::HprError;
 use hpr_engine::flight::{Body, EventKind, Flight};
 use hpr_engine::rocket::{Ignition, IgnitionEvent, Rocket, Separation, SeparationEvent, TubeOptions};

@@ -1,6 +1,8 @@
 //! A staged design in every design file hpr writes (rocket JSON, `.hpr`, `.hprz`) reads back to
 //! the same flight, and the Stages chapter's design file is the example's two-stage rocket.
 
+#![allow(clippy::unwrap_used)] // tests may unwrap: a failure is the message
+
 use hpr_engine::flight::Flight;
 use hpr_formats::design_file::{DesignSource, LoadedDesign};
 use hpr_formats::example;

@@ -182,7 +182,7 @@ fn misuse_is_refused_with_what_was_expected_and_given() {
             "main",
             ParachuteOptions { diameter_m: Some(1.0), trigger: "sunset".into(), ..Default::default() }
         )),
-        "a parachute's trigger must be one of apogee, altitude, time, motor_delay, got `sunset`"
+        "a parachute's trigger must be one of apogee, altitude, time, motor_delay, lower_stage_separation, got `sunset`"
     );
 }
 

@@ -218,7 +218,7 @@ def test_a_parachute_is_a_canopy_or_a_drag_area():
         rocket.add_parachute("main", cd_s_m2=1.0, canopy="conical")
     with pytest.raises(hpr.HprError, match="altitude trigger needs an altitude_m"):
         rocket.add_parachute("main", cd_s_m2=1.0, trigger="altitude")
-    with pytest.raises(hpr.HprError, match="trigger must be one of apogee, altitude, time, motor_delay, got `never`"):
+    with pytest.raises(hpr.HprError, match="trigger must be one of apogee, altitude, time, motor_delay, lower_stage_separation, got `never`"):
         rocket.add_parachute("main", cd_s_m2=1.0, trigger="never")
     with pytest.raises(hpr.HprError, match="released_by must be 0 or more, got -1"):
         rocket.add_parachute("main", cd_s_m2=1.0, released_by=-1)

@@ -31,6 +31,8 @@ enum Command {
     Mc(Box<commands::mc::McArgs>),
     /// Find the ballast or dimension that puts the apogee (or a margin) on a chosen value.
     Solve(Box<commands::solve::SolveArgs>),
+    /// List the known errors of hpr's drag and stability, a line each, or explain one.
+    Issues(commands::issues::IssuesArgs),
 }
 
 fn main() -> ExitCode {
@@ -44,6 +46,7 @@ fn main() -> ExitCode {
         Command::Convert(args) => commands::convert::run(args),
         Command::Mc(args) => commands::mc::run(args),
         Command::Solve(args) => commands::solve::run(args),
+        Command::Issues(args) => commands::issues::run(args),
     };
     match result {
         Ok(output) => {

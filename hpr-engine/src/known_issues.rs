@@ -5,8 +5,11 @@
 //! flight is simulated) or knows its models leave out (the wave drag of most noses). The book's
 //! Known issues chapter (`docs/src/known-issues.md`) has one numbered entry per issue, with the
 //! evidence; the numbers are stable, so a warning's `issue` and `url` keep pointing at the same
-//! entry. A test holds the chapter's headings and its quotes of the messages to this list, and
-//! `tests/known_issues_evidence.rs` the messages' figures to the conformance report.
+//! entry. Each issue's number, kind and condition are code ([`KNOWN_ISSUES`]); its text (title,
+//! which way it leans, the chapter's entry and the warning's message) is data, the embedded
+//! `known_issues.json` ([`IssueText`]), which the chapter's entries are written from
+//! ([`chapter_entries`]; a test holds the chapter to it). `tests/known_issues_evidence.rs` holds
+//! the messages' figures to the conformance report.
 //!
 //! A flight meets an issue when the rocket has a part of the shape the issue is about and the
 //! flight reaches the issue's Mach range; the drag issues only when the flight flies hpr's own
@@ -14,6 +17,8 @@
 //! overridden. The margin's issue is met when the rocket leaves the rail at an angle of attack
 //! at which the margin is measurably below the zero-angle margin hpr prints; a stability issue
 //! of a shape alone (a two-fin set) by any flight.
+
+use std::sync::OnceLock;
 
 use hpr_api::{AtmosphereContext, Result};
 use serde::{Deserialize, Serialize};
@@ -24,9 +29,13 @@ use crate::environment::Environment;
 use crate::flight::{column_index, Event, EventKind, Recording, Sample};
 use crate::rocket::{ComponentKind, Design, Profile};
 
-/// The book's Known issues chapter: the workspace's repository (Cargo.toml's `repository`) and
-/// the chapter's path in it. Every warning's `url` is this with the entry's anchor.
-pub const KNOWN_ISSUES_URL: &str = concat!(env!("CARGO_PKG_REPOSITORY"), "/blob/main/docs/src/known-issues.md");
+/// The book's Known issues chapter, from the repository's root. Every warning's `url` is this
+/// with the entry's anchor (`docs/src/known-issues.md#issue-4`): a link relative to the
+/// repository, which the book's own pages resolve too.
+pub const KNOWN_ISSUES_CHAPTER: &str = "docs/src/known-issues.md";
+
+/// The issues' text, as data: what the book's entries say and what the warnings print.
+const ISSUE_TEXTS_JSON: &str = include_str!("known_issues.json");
 
 /// The suffix hpr's `.ork` reader gives the name of a pod's body part it flies as a mass
 /// (`hpr-formats`' `attach_pods`): what marks a pod among the rocket's masses.
@@ -203,31 +212,146 @@ pub enum Condition {
         /// Which parts meet it.
         part: fn(&ShapePart) -> bool,
     },
+    /// Fixed: no flight meets it; the issue keeps its number and its entry, which says how it
+    /// was fixed.
+    Fixed,
 }
 
-/// A known error of hpr's: its number, kind, title, when a flight meets it and which way its
-/// numbers lean.
+/// A known error of hpr's: its number, kind and when a flight meets it; its words are its
+/// [`IssueText`].
 #[derive(Debug, Clone, Copy)]
 pub struct KnownIssue {
     /// Its stable number, the book chapter's entry `#issue-N`.
     pub number: u32,
     /// Drag or stability.
     pub kind: IssueKind,
-    /// The chapter's heading.
-    pub title: &'static str,
     /// When a flight meets it.
     pub condition: Condition,
     /// What the parts that meet it are, for the message ("boattails").
     pub parts_meeting: &'static str,
-    /// Which way hpr's numbers lean, by how much, and where that was measured.
-    pub lean: &'static str,
 }
 
 impl KnownIssue {
-    /// The book entry's address.
+    /// The book entry's chapter and anchor, from the repository's root.
     pub fn url(&self) -> String {
-        format!("{KNOWN_ISSUES_URL}#issue-{}", self.number)
+        format!("{KNOWN_ISSUES_CHAPTER}#issue-{}", self.number)
     }
+
+    /// Its words: title, which way it leans, the book's entry and the warning's message.
+    pub fn text(&self) -> &'static IssueText {
+        issue_text(self.number)
+    }
+
+    /// True when it is fixed and no flight meets it.
+    pub fn is_fixed(&self) -> bool {
+        matches!(self.condition, Condition::Fixed)
+    }
+}
+
+/// What the book and the warnings say of one issue, as `known_issues.json` holds it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IssueText {
+    /// The issue's number.
+    pub number: u32,
+    /// The chapter's heading.
+    pub title: String,
+    /// Which way hpr's numbers lean, in a line (what `hpr sim` prints).
+    pub leans: String,
+    /// The entry's first paragraph: its kind, when a flight meets it and which way it leans
+    /// (Markdown).
+    pub met: String,
+    /// How it was fixed, for an issue no flight meets any more.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fixed: Option<String>,
+    /// The entry's evidence, paragraph by paragraph (Markdown).
+    pub evidence: Vec<Paragraph>,
+    /// The warning's message after what the flight meets: which way hpr's numbers lean, by how
+    /// much, and where that was measured.
+    pub message: String,
+}
+
+/// A paragraph of an entry: text, or a list of items.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Paragraph {
+    /// One paragraph.
+    Text(String),
+    /// A bulleted list, an item each.
+    List(Vec<String>),
+}
+
+/// Every issue's text, in the list's order.
+pub fn issue_texts() -> &'static [IssueText] {
+    static TEXTS: OnceLock<Vec<IssueText>> = OnceLock::new();
+    TEXTS.get_or_init(|| {
+        serde_json::from_str(ISSUE_TEXTS_JSON).expect("known_issues.json, embedded, reads (a unit test reads it)")
+    })
+}
+
+/// The text of issue `number`.
+fn issue_text(number: u32) -> &'static IssueText {
+    issue_texts()
+        .iter()
+        .find(|text| text.number == number)
+        .expect("every issue of the list has its text (a unit test holds the two together)")
+}
+
+/// The book chapter's entries, every issue's, as `docs/src/known-issues.md` holds them after
+/// its introduction: the anchor, the heading, the first paragraph, the fix, the evidence and
+/// the warning's message quoted, paragraphs wrapped at 100 characters.
+pub fn chapter_entries() -> String {
+    let mut out = String::new();
+    for text in issue_texts() {
+        let n = text.number;
+        out.push_str(&format!("<a id=\"issue-{n}\"></a>\n\n## {n}. {}\n\n", text.title));
+        out.push_str(&wrapped(&text.met, "", ""));
+        if let Some(fixed) = &text.fixed {
+            out.push_str(&wrapped(&format!("**Fixed.** {fixed}"), "", ""));
+        }
+        for paragraph in &text.evidence {
+            match paragraph {
+                Paragraph::Text(words) => out.push_str(&wrapped(words, "", "")),
+                Paragraph::List(items) => {
+                    for item in items {
+                        out.push_str(wrapped(item, "- ", "  ").trim_end_matches('\n'));
+                        out.push('\n');
+                    }
+                    out.push('\n');
+                }
+            }
+        }
+        out.push_str("The warning's message, after what the flight meets:\n\n");
+        out.push_str(&format!("> {}\n\n", text.message));
+    }
+    out.truncate(out.trim_end().len());
+    out.push('\n');
+    out
+}
+
+/// `words` wrapped at 100 characters, the first line after `first`, the others after `rest`,
+/// and a blank line after.
+fn wrapped(words: &str, first: &str, rest: &str) -> String {
+    const WIDTH: usize = 100;
+    let mut out = String::new();
+    let mut line = first.to_string();
+    let mut empty = true;
+    for word in words.split_whitespace() {
+        if !empty && line.chars().count() + 1 + word.chars().count() > WIDTH {
+            out.push_str(&line);
+            out.push('\n');
+            line = rest.to_string();
+            empty = true;
+        }
+        if !empty {
+            line.push(' ');
+        }
+        line.push_str(word);
+        empty = false;
+    }
+    out.push_str(&line);
+    out.push_str("\n\n");
+    out
 }
 
 fn is_body_or_fins(part: &ShapePart) -> bool {
@@ -243,113 +367,82 @@ pub fn has_wave_drag(profile: Profile) -> bool {
     nose.cd(1.2) > nose.cd(0.0) + 1e-9
 }
 
-/// The noses (and shoulders, which hpr gives a nose's pressure drag) without a wave drag model.
-fn lacks_nose_wave_drag(part: &ShapePart) -> bool {
-    match part.shape {
-        PartShape::Nose(profile) | PartShape::Transition { profile, narrows_aft: false } => !has_wave_drag(profile),
-        _ => false,
-    }
-}
-
 /// The list. Numbers are never reused: a fixed issue keeps its entry, marked fixed.
 pub const KNOWN_ISSUES: [KnownIssue; 9] = [
-    // Fixed by the measured wave drag (`aero::measured_nose_wave`): `has_wave_drag` holds for
-    // every shape, so no flight meets it; it keeps its number and entry, marked fixed.
+    // Fixed by the measured wave drag (`aero::measured_nose_wave`): every nose has it now.
     KnownIssue {
         number: 1,
         kind: IssueKind::Drag,
-        title: "No wave drag for elliptical, power-series, parabolic-series and Haack noses",
-        condition: Condition::Drag {
-            above_mach: crate::aero::VALIDATED_MACH_LIMIT,
-            part: lacks_nose_wave_drag,
-            overridden_only: false,
-        },
+        condition: Condition::Fixed,
         parts_meeting: "noses or shoulders hpr has no wave drag for",
-        lean: "hpr's C_D0 leans low past Mach 0.8, where these shapes' wave drag rises: only conical and ogive noses have it (Niskanen 2013, Appendix B); on Calisto (von Kármán nose and boattail) hpr's C_D0 is 5% below RocketPy's drag curve at Mach 1.0 and 21% below at Mach 1.2 (How a flight is simulated), so the apogee leans high",
     },
     KnownIssue {
         number: 2,
         kind: IssueKind::Drag,
-        title: "No wave drag for boattails",
         condition: Condition::Drag {
             above_mach: crate::aero::VALIDATED_MACH_LIMIT,
             part: |part| matches!(part.shape, PartShape::Transition { narrows_aft: true, .. }),
             overridden_only: false,
         },
         parts_meeting: "boattails",
-        lean: "hpr's C_D0 leans low past Mach 0.8: a boattail keeps its subsonic base-drag share (Niskanen 2013, eq. 3.88) and gets no wave drag; on Calisto, whose von Kármán nose has its measured wave drag, hpr's C_D0 is 3% below RocketPy's drag curve at Mach 1.0 and 14% below at Mach 1.2 (How a flight is simulated), so the apogee leans high",
     },
     KnownIssue {
         number: 3,
         kind: IssueKind::Drag,
-        title: "Supersonic drag below OpenRocket's",
         condition: Condition::Drag { above_mach: 1.0, part: is_body_or_fins, overridden_only: false },
         parts_meeting: "hpr's own drag on its body and fins",
-        lean: "hpr's C_D0 leans low past Mach 1: over the 13 designs of the conformance corpus whose top speed is above 400 m/s and whose C_D is stored, hpr's C_D at top speed is a median 16% below OpenRocket's (0 to 28%) and its apogee up to 12% above (validation/reports/conformance.md), the motor burning there; coasting, hpr's drag terms agree with OpenRocket's stored ones within 1.5% from Mach 0.8 to 2.0 on three 10 km designs (How a flight is simulated), so the gap is mostly the base under power (issue 4) and the boattails (issue 2); neither code is checked against flight data there",
     },
     KnownIssue {
         number: 4,
         kind: IssueKind::Drag,
-        title: "Base drag under power below OpenRocket's",
         condition: Condition::Drag {
             above_mach: 0.0,
             part: |part| part.shape == PartShape::MotorTube,
             overridden_only: false,
         },
         parts_meeting: "motors burning into the base",
-        lean: "while a motor burns hpr takes the motors' area off the base drag and OpenRocket does not, so hpr's C_D0 under power leans low: a median 9% below the C_D OpenRocket stored at top speed over 84 simulations whose top speed is below 270 m/s (10th to 90th percentile −14% to +2%), its apogee a median 1.1% above (validation/reports/conformance.md); coasting the two agree within 0.7% (How a flight is simulated); no flight data here says which is right",
     },
     KnownIssue {
         number: 5,
         kind: IssueKind::Drag,
-        title: "Rail-button drag above OpenRocket's",
         condition: Condition::Drag {
             above_mach: 0.0,
             part: |part| part.shape == PartShape::RailButton,
             overridden_only: false,
         },
         parts_meeting: "rail buttons",
-        lean: "hpr's C_D0 leans high: a rail button takes the stagnation coefficient on its disc (Niskanen 2013, eq. 3.92), which OpenRocket's newer model, a cylinder in the boundary layer, makes far smaller; the whole rocket's C_D0 is 10% (\"Chute release\") and 5.5% (\"Dual parachute deployment\") above OpenRocket's stored one (How a flight is simulated), so the apogee leans low",
     },
     KnownIssue {
         number: 6,
         kind: IssueKind::Drag,
-        title: "Base drag kept behind a part whose drag is overridden",
         condition: Condition::Drag {
             above_mach: 0.0,
             part: |part| part.aft_end && part.drag_overridden,
             overridden_only: true,
         },
         parts_meeting: "an aft end whose C_D is given",
-        lean: "hpr's C_D0 leans high against OpenRocket's: hpr adds base drag behind the aft-most body part when its C_D is given, where OpenRocket's override stands for it; on \"Base drag hack (short-wide)\" hpr's C_D at top speed is 42 to 49% above OpenRocket's and its apogee 13 to 16% below (validation/reports/conformance.md)",
     },
     KnownIssue {
         number: 7,
         kind: IssueKind::Drag,
-        title: "Pods flown as masses, without their own lift and drag",
         condition: Condition::Drag {
             above_mach: 0.0,
             part: |part| part.shape == PartShape::PodMass,
             overridden_only: false,
         },
         parts_meeting: "pods flown as masses",
-        lean: "hpr's C_D0 leans low: a pod's body flies as a mass on the main body with its fins on it, its own drag and lift left out; on \"Pods--airframes and winglets\" hpr's apogee is 4 to 10% above OpenRocket's (validation/reports/conformance.md)",
     },
     KnownIssue {
         number: 8,
         kind: IssueKind::Stability,
-        title: "The static margin is the zero-angle margin: in a wind it reads high",
         condition: Condition::MarginOffTheRail,
         parts_meeting: "body lift on",
-        lean: "hpr's static margin (static_margin_cal, the summary's margins) is Barrowman's at zero angle of attack and leans high at the angle of attack a wind gives off the rail, where body lift moves the centre of pressure forward (the flight's forces include it); against OpenRocket's margin at launch, which includes the angle of attack, hpr's is a median 0.52 calibres higher over 88 stored simulations in a wind (up to 2.0) and 0.04 lower over 66 in calm air (validation/reports/conformance.md)",
     },
     KnownIssue {
         number: 9,
         kind: IssueKind::Stability,
-        title: "One- and two-fin sets flown at their mean over roll",
         condition: Condition::Shape { part: |part| matches!(part.shape, PartShape::FinSet { count: 1 | 2 }) },
         parts_meeting: "fin sets of one or two fins",
-        lean: "hpr gives such a set the mean of its lift over the roll angle (Barrowman's Σ sin² of the fins' angles to the crossflow, N/2 for any count; physics.md §4.2), while at one roll angle its lift is anywhere from none to twice that: hpr's margin leans high when the rocket pitches in the fins' plane, where they lift nothing, and low when it pitches across it; two such sets at right angles add up to their mean at every roll; no flight here measures it",
     },
 ];
 
@@ -391,6 +484,7 @@ fn warning(issue: &KnownIssue, parts: &[ShapePart], exposure: &FlightExposure) -
         names
     };
     let (meeting, what) = match issue.condition {
+        Condition::Fixed => return None,
         Condition::Drag { above_mach, part, overridden_only } => {
             // A NaN Mach number (a flight with no recording) reaches no range.
             if !exposure.own_drag || !(exposure.max_mach > above_mach || above_mach == 0.0) {
@@ -444,7 +538,7 @@ fn warning(issue: &KnownIssue, parts: &[ShapePart], exposure: &FlightExposure) -
         max_mach: exposure.max_mach,
         time_s: exposure.max_mach_time_s,
         parts: meeting,
-        message: format!("{what}: {}", issue.lean),
+        message: format!("{what}: {}", issue.text().message),
     })
 }
 
@@ -582,30 +676,36 @@ mod tests {
     }
 
     #[test]
-    fn the_list_is_numbered_from_one_with_an_anchor_each() {
+    fn the_list_is_numbered_from_one_with_an_anchor_and_a_text_each() {
+        let texts = issue_texts();
+        assert_eq!(texts.len(), KNOWN_ISSUES.len());
         for (index, issue) in KNOWN_ISSUES.iter().enumerate() {
             assert_eq!(issue.number as usize, index + 1);
-            assert_eq!(
-                issue.url(),
-                format!("https://example.invalid/hpr/blob/main/docs/src/known-issues.md#issue-{}", index + 1)
-            );
-            assert!(!issue.lean.ends_with('.') && issue.lean.starts_with(char::is_lowercase), "{}", issue.lean);
+            assert_eq!(texts[index].number, issue.number);
+            assert_eq!(issue.url(), format!("docs/src/known-issues.md#issue-{}", index + 1));
+            let text = issue.text();
+            assert!(!text.message.ends_with('.') && text.message.starts_with(char::is_lowercase), "{}", text.message);
+            // `hpr sim`'s line: the words, the number, the kind and the anchor in 160 characters.
+            assert!(text.leans.chars().count() <= 90, "{}", text.leans);
+            assert!(text.met.starts_with(&format!("**{}**", issue.kind.name())), "{}", text.met);
+            // A fixed issue, and only a fixed one, says how it was fixed.
+            assert_eq!(text.fixed.is_some(), issue.is_fixed(), "issue {}", issue.number);
         }
     }
 
+    /// The chapter's entries are written from the data: `HPR_BLESS=1` writes them again.
     #[test]
-    fn the_book_chapter_has_an_entry_for_each_issue() {
+    fn the_book_chapter_is_written_from_the_data() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/src/known-issues.md");
         let chapter = std::fs::read_to_string(path).unwrap();
-        for issue in &KNOWN_ISSUES {
-            let entry = format!("<a id=\"issue-{n}\"></a>\n\n## {n}. {}", issue.title, n = issue.number);
-            assert!(chapter.contains(&entry), "no `{entry}` in {path}");
-            assert!(chapter.contains(&format!("**{}**", issue.kind.name())), "{path}");
-            assert!(
-                chapter.contains(&format!("\n> {}\n", issue.lean)),
-                "{path} does not quote issue {}'s message",
-                issue.number
-            );
+        let start = chapter.find("<a id=\"issue-1\"></a>").expect("the chapter's first entry");
+        let entries = chapter_entries();
+        if chapter[start..] != entries {
+            if std::env::var_os("HPR_BLESS").is_some() {
+                std::fs::write(path, format!("{}{entries}", &chapter[..start])).unwrap();
+            } else {
+                panic!("{path}'s entries are not the data's (known_issues.json); run `HPR_BLESS=1 cargo test -p hpr-engine --lib known_issues` and read the diff");
+            }
         }
         let summary = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/src/SUMMARY.md")).unwrap();
         assert!(summary.contains("(known-issues.md)"));
@@ -627,30 +727,14 @@ mod tests {
     }
 
     #[test]
-    fn issue_1_is_a_nose_without_wave_drag_past_mach_0_8() {
-        // Met by exactly the noses and shoulders the nose model has no wave drag for, past Mach
-        // 0.8 (none once every shape has one): never by a cone or an ogive.
+    fn issue_1_is_fixed_every_nose_has_its_wave_drag_and_no_flight_meets_it() {
         for shape in NoseShape::ALL {
-            let parts = vec![part("nose", PartShape::Nose(curve(shape))), part("body", PartShape::BodyTube)];
-            let lacking = !has_wave_drag(curve(shape));
-            let warnings = issue_warnings(&parts, &flown(0.93));
-            assert_eq!(warnings.iter().map(|w| w.issue).collect::<Vec<_>>(), if lacking { vec![1] } else { vec![] });
-            if lacking {
-                assert_eq!(warnings[0].parts, vec!["nose".to_string()]);
-                assert_eq!(warnings[0].kind, IssueKind::Drag);
-                let message = &warnings[0].message;
-                assert!(message.starts_with("the flight reaches Mach 0.93 with noses or shoulders"), "{message}");
-            }
-            assert!(numbers(&parts, &flown(0.79)).is_empty());
+            assert!(has_wave_drag(curve(shape)), "{shape:?}");
             let shoulder = PartShape::Transition { profile: curve(shape), narrows_aft: false };
-            assert_eq!(
-                numbers(&with(part("shoulder", shoulder)), &flown(0.93)),
-                if lacking { vec![1] } else { vec![] }
-            );
-            // A nose whose drag is given has none of hpr's.
-            let given = vec![ShapePart { drag_overridden: true, ..part("given", PartShape::Nose(curve(shape))) }];
-            assert!(numbers(&given, &flown(0.93)).is_empty());
+            let parts = with(part("shoulder", shoulder));
+            assert!(!numbers(&parts, &flown(0.93)).contains(&1));
         }
+        assert!(KNOWN_ISSUES[0].is_fixed());
     }
 
     #[test]

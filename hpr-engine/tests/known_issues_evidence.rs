@@ -1,9 +1,9 @@
 //! The figures the known issues quote from the conformance report, worked out again from the
-//! report's table (`validation/reports/conformance.md`) and held to the list's messages
-//! (`hpr_engine::known_issues::KNOWN_ISSUES`), which the book chapter (`docs/src/known-issues.md`)
-//! quotes whole. A change to the report that moves one fails here with the figure it now gives;
-//! `HPR_BLESS=1 cargo test -p hpr-engine --test known_issues_evidence` writes the new figures into
-//! the list and the chapter (read the diff). `HPR_KNOWN_ISSUES_REPORT=FILE` checks against another
+//! report's table (`validation/reports/conformance.md`) and held to the issues' messages (the
+//! data file `hpr-engine/src/known_issues.json`), which the book chapter
+//! (`docs/src/known-issues.md`) quotes whole. A change to the report that moves one fails here
+//! with the figure it now gives; `HPR_BLESS=1 cargo test -p hpr-engine --test
+//! known_issues_evidence` writes the new figures into the data and the chapter (read the diff). `HPR_KNOWN_ISSUES_REPORT=FILE` checks against another
 //! copy of the report (an older revision's, from `git show`).
 
 #![allow(clippy::unwrap_used)] // tests may unwrap
@@ -12,7 +12,7 @@ use hpr_engine::known_issues::KNOWN_ISSUES;
 
 const REPORT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/reports/conformance.md");
 const CHAPTER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/src/known-issues.md");
-const LIST: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/known_issues.rs");
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/known_issues.json");
 const SHARED_DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data");
 
 /// One value of the table: hpr's, OpenRocket's (None for `—`) and the difference, % (None when
@@ -142,60 +142,49 @@ fn refilled_at(text: &str, start: usize, pieces: &[&str], values: &[String]) -> 
     Some(out)
 }
 
-/// A message as the list's source writes it, inside a Rust string literal.
-fn as_literal(message: &str) -> String {
-    message.replace('\\', "\\\\").replace('"', "\\\"")
+/// A message as the data file writes it: a JSON string, quotes and escapes included.
+fn as_json(message: &str) -> String {
+    serde_json::to_string(message).unwrap()
 }
 
-/// Held while `HPR_BLESS` writes the list and the chapter.
+/// Held while `HPR_BLESS` writes the data and the chapter.
 static WRITING: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-/// Issue `number`'s message as the list's source writes it now (its `lean` literal, unescaped).
-fn written_lean(number: u32) -> String {
-    let source = std::fs::read_to_string(LIST).unwrap();
-    let entry = source.find(&format!("        number: {number},\n")).expect("the issue's entry in the list");
-    let start = entry + source[entry..].find("lean: \"").expect("its message") + "lean: \"".len();
-    let mut lean = String::new();
-    let mut chars = source[start..].chars();
-    while let Some(c) = chars.next() {
-        match c {
-            '\\' => lean.extend(chars.next()),
-            '"' => break,
-            c => lean.push(c),
-        }
-    }
-    lean
+/// Issue `number`'s message as the data file holds it now (earlier figures of this run may be
+/// written already).
+fn written_message(number: u32) -> String {
+    let data: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(DATA).unwrap()).unwrap();
+    let issue = data.as_array().unwrap().iter().find(|issue| issue["number"] == number).unwrap();
+    issue["message"].as_str().unwrap().to_string()
 }
 
 /// Issue `number`'s message must say `template` filled with `values`; with `HPR_BLESS` set, the
-/// list and the chapter's quote of the message are written again with them.
+/// data and the chapter's quote of the message are written again with them.
 fn quoted(number: u32, template: &str, values: &[String]) {
     let phrase = filled(template, values);
     let issue = KNOWN_ISSUES.iter().find(|i| i.number == number).unwrap();
-    if issue.lean.contains(&phrase) {
+    let message = &issue.text().message;
+    if message.contains(&phrase) {
         return;
     }
     if std::env::var_os("HPR_BLESS").is_none() {
         panic!(
-            "the conformance report ({}) now gives issue {number} `{phrase}`; its message says: {}\nrun `HPR_BLESS=1 cargo test -p hpr-engine --test known_issues_evidence` and read the diff",
+            "the conformance report ({}) now gives issue {number} `{phrase}`; its message says: {message}\nrun `HPR_BLESS=1 cargo test -p hpr-engine --test known_issues_evidence` and read the diff",
             report_path(),
-            issue.lean
         );
     }
     // The tests run side by side: one writes the files at a time, and each works on the files as
-    // they are (earlier figures of this run may be written already).
+    // they are.
     let _writing = WRITING.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-    let lean = written_lean(number);
-    let new_lean = refilled(&lean, template, values)
+    let old = written_message(number);
+    let new = refilled(&old, template, values)
         .unwrap_or_else(|| panic!("issue {number}'s message has no `{template}` to write `{phrase}` into"));
-    for (path, old, new) in
-        [(LIST, as_literal(&lean), as_literal(&new_lean)), (CHAPTER, format!("> {lean}"), format!("> {new_lean}"))]
-    {
+    for (path, old, new) in [(DATA, as_json(&old), as_json(&new)), (CHAPTER, format!("> {old}"), format!("> {new}"))] {
         let text = std::fs::read_to_string(path).unwrap();
-        assert!(text.contains(&old), "{path} does not hold issue {number}'s message as the list has it");
+        assert!(text.contains(&old), "{path} does not hold issue {number}'s message as the data has it");
         std::fs::write(path, text.replacen(&old, &new, 1)).unwrap();
     }
-    println!("issue {number}: wrote `{phrase}` into {LIST} and {CHAPTER}");
+    println!("issue {number}: wrote `{phrase}` into {DATA} and {CHAPTER}");
 }
 
 fn whole(value: f64) -> String {

@@ -12,7 +12,7 @@ import hpr
 from conftest import REPOSITORY, first_rocket
 
 CALISTO = "validation/designs/rocketpy-calisto-tests-motor-at-minus-1.373.json"
-URL = "https://example.invalid/hpr/blob/main/docs/src/known-issues.md#issue-"
+URL = "docs/src/known-issues.md#issue-"
 
 
 def numbers(flight):

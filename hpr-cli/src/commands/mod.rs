@@ -1,6 +1,7 @@
 //! The subcommands, one file each.
 
 pub mod convert;
+pub mod issues;
 pub mod mc;
 pub mod model_flag;
 pub mod models;

@@ -14,6 +14,7 @@ use hpr_api::{HprError, Result};
 use hpr_engine::airframe::Airframe;
 use hpr_engine::environment::Environment;
 use hpr_engine::flight::{EventKind, Flight, FlightOptions, COLUMNS};
+use hpr_engine::known_issues::KNOWN_ISSUES;
 use hpr_engine::rocket::Rocket;
 
 use super::setup::{Setup, SetupArgs};
@@ -214,15 +215,17 @@ fn summary_text(
     for flag in flight.envelope_flags() {
         let _ = writeln!(out, "\nflag {}: {} (at {:.2} s)", flag.flag, flag.message, flag.time_s);
     }
-    for warning in flight.issue_warnings() {
-        let _ = writeln!(
-            out,
-            "\nknown issue {} ({}): {}\n  {}",
-            warning.issue,
-            warning.kind.name(),
-            warning.message,
-            warning.url
-        );
+    // A line an issue; `hpr issues N` and `--json` have the whole text.
+    let known: Vec<_> = flight
+        .issue_warnings()
+        .iter()
+        .filter_map(|warning| KNOWN_ISSUES.iter().find(|issue| issue.number == warning.issue))
+        .collect();
+    if !known.is_empty() {
+        let _ = writeln!(out);
+        for issue in known {
+            let _ = writeln!(out, "{}", super::issues::one_line(issue));
+        }
     }
     for note in flight.notes() {
         let _ = writeln!(out, "\nnote: {note}");
@@ -310,13 +313,10 @@ mod tests {
         // Its own drag with a motor in a motor tube (issue 4), and off the rail across a 5 m/s
         // wind at an angle of attack where its margin falls (issue 8); subsonic, no buttons.
         let text = execute(&args(&[])).unwrap();
-        let four = text.find("\nknown issue 4 (drag): the rocket has motors burning into the base (`motor tube`)");
-        let eight = text.find("\nknown issue 8 (stability): the rocket leaves the rail at ");
+        let four = text.find("\nknown issue 4 (drag): hpr's C_D0 leans low under power");
+        let eight = text.find("\nknown issue 8 (stability): hpr's printed static margin leans high");
         assert!(four.is_some() && eight.is_some() && four < eight, "{text}");
-        assert!(
-            text.contains("\n  https://example.invalid/hpr/blob/main/docs/src/known-issues.md#issue-8\n"),
-            "{text}"
-        );
+        assert!(text.contains("; see docs/src/known-issues.md#issue-8\n"), "{text}");
         assert_eq!(text.matches("known issue ").count(), 2, "{text}");
         let record: serde_json::Value = serde_json::from_str(&execute(&args(&["--json"])).unwrap()).unwrap();
         let warnings = record["issue_warnings"].as_array().unwrap();

@@ -1,6 +1,6 @@
 //! One whole flight, rail to ground: RocketPy's Calisto as the validation flies it (its design
 //! JSON, RocketPy's drag curve as a table, `vertical_taylor` gravity, drogue at apogee and main at
-//! 800 m), the Python page's first flight (the bundled example, hpr's own drag, in a wind), and
+//! 800 m), the book's Python chapter's first flight (the bundled example, hpr's own drag, in a wind), and
 //! that rocket on a booster (the Stages chapter's): both bodies to the ground, against the
 //! first flight's sustainer alone (the bound: at most 2.5 times).
 //! `cargo bench -p hpr-engine --bench flight` prints the medians.

@@ -1,4 +1,4 @@
-//! A 1,000-flight Monte Carlo run of the Python page's first rocket (every input scattered) and
+//! A 1,000-flight Monte Carlo run of the book's Python chapter's first rocket (every input scattered) and
 //! of RocketPy's Calisto as `validation/rocketpy/speed_ratio_mc.py` flies it through
 //! `hpr.MonteCarlo` (its parachutes, RocketPy's drag table, a 5 m/s wind from the west, the nine
 //! inputs both tools can scatter), on all the machine's cores:

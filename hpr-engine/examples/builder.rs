@@ -1,4 +1,4 @@
-//! The builder's example: the Python page's 54 mm rocket with a shouldered, capped nose and its
+//! The builder's example: the book's Python chapter's 54 mm rocket with a shouldered, capped nose and its
 //! 200 g recovery bay packed into a 15 cm cylinder, flying a Cesaroni H54 from the bundled
 //! catalogue. Prints its mass, centre of gravity, centre of pressure and stability margin at
 //! ignition and Mach 0.3.

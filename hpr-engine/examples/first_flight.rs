@@ -1,4 +1,4 @@
-//! A first flight: the Python page's 54 mm rocket on an H54, from a 1.8 m rail leaning 5° into a
+//! A first flight: the book's Python chapter's 54 mm rocket on an H54, from a 1.8 m rail leaning 5° into a
 //! 5 m/s west wind (the bundled example, `hpr_formats::example`). `cargo run -p hpr-engine
 //! --example first_flight` prints what `first_flight.out` holds.
 

@@ -156,7 +156,7 @@ fn a_vertical_flight_in_calm_air_stays_vertical() {
 
 #[test]
 fn a_fall_from_apogee_under_canopy_follows_the_tanh_law() {
-    // physics.md §8.3: from rest, v = v_t tanh(g t / v_t), fall = (v_t²/g) ln cosh(g t / v_t).
+    // Physics reference §8.3: from rest, v = v_t tanh(g t / v_t), fall = (v_t²/g) ln cosh(g t / v_t).
     let terminal_m_s = 5.0;
     let density = 1.225;
     let body = TestBody::point_mass();
@@ -201,7 +201,7 @@ fn a_steady_descent_in_the_standard_atmosphere_reaches_the_rate_its_drag_area_pr
     // stability bound under canopy and the rate wanders by about that much.
     let tight = FlightOptions { absolute_tolerance: 1e-6, ..options(90.0, 0.0) };
     let flight = Flight::new(&body, &environment, 2.0, tight).unwrap();
-    // physics.md §1.5: ρ = 1.06865 kg/m³ at 1400 m; v = √(2 m g / (ρ C_D S)).
+    // Physics reference §1.5: ρ = 1.06865 kg/m³ at 1400 m; v = √(2 m g / (ρ C_D S)).
     let predicted = (2.0 * body.dry_mass_kg * G_M_S2 / (1.06865 * cd_s_m2)).sqrt();
     // The density rises 0.01% per 10 m of fall; the body's half-second response lags that
     // by ~1e-4 of the rate, and ρ's printed digits are good to 5e-6.

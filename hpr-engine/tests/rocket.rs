@@ -1,4 +1,4 @@
-//! The rocket builder end to end: the Python page's rockets, misuse messages, the general
+//! The rocket builder end to end: the book's Python chapter's rockets, misuse messages, the general
 //! component list, mass properties through the burn.
 
 // Test helpers unwrap: a fixture that fails to build is a failed test.
@@ -92,7 +92,7 @@ fn the_flight_sees_the_same_rocket() {
     let (nozzle_m, _) = rocket.nozzle();
     assert!((nozzle_m - 1.125).abs() < 1e-12, "the motor sticks out 5 mm past the 1.12 m tube: {nozzle_m}");
     assert_eq!(rocket.parachutes().len(), 1);
-    // At angle of attack, body lift adds slope and moves the CP forward (physics.md §4.4).
+    // At angle of attack, body lift adds slope and moves the CP forward (Physics reference §4.4).
     let mut at_alpha = Vec::new();
     rocket.aerodynamics(&AeroQuery { alpha_rad: 5f64.to_radians(), ..query }, &mut at_alpha).unwrap();
     let cn_alpha: f64 = at_alpha.iter().map(|s| s.cn_alpha_per_rad).sum();

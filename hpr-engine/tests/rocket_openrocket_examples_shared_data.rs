@@ -77,7 +77,7 @@ fn openrockets_examples_have_openrockets_drag_shared_data() {
         let gap = (ours - cd) / cd;
         println!("{file}: C_D0 {ours:.3} against {cd} ({:+.1}%)", 100.0 * gap);
         if buttons {
-            // Rail buttons: hpr takes physics.md's stagnation drag on the button's disc, which
+            // Rail buttons: hpr takes the Physics reference's stagnation drag on the button's disc, which
             // OpenRocket's newer model (a cylinder in the boundary layer) makes far smaller; that
             // puts these two 5 to 10% above. Held so a change shows.
             assert!(gap > 0.0 && gap < 0.12, "{file}: {ours}");

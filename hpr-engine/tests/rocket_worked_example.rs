@@ -1,4 +1,4 @@
-//! physics.md's worked example rocket (§4.5-§5.4) built from components: the whole rocket's
+//! the Physics reference's worked example rocket (§4.5-§5.4) built from components: the whole rocket's
 //! normal-force slope, centre of pressure, margin, body lift and drag build-up as the sheet
 //! tabulates them.
 
@@ -13,7 +13,7 @@ fn plain(name: &str) -> PartMaterial {
 /// Tangent-ogive nose 0.30 m on d = 0.10 m, body tube 1.20 m, four fins (C_r 0.20, C_t 0.10,
 /// s 0.10, X_t 0.10, t 3 mm) flush with the base; the CG put at 0.95 m by an override.
 fn worked_example(cross_section: CrossSection, body_lift: bool) -> Rocket {
-    let mut rocket = Rocket::new("physics.md §4.5", 0.1).unwrap();
+    let mut rocket = Rocket::new("Physics reference §4.5", 0.1).unwrap();
     rocket
         .add_component(Component {
             name: "nose".into(),
@@ -70,7 +70,7 @@ fn worked_example(cross_section: CrossSection, body_lift: bool) -> Rocket {
 #[test]
 fn the_whole_rocket_has_the_sheets_slopes_centres_and_margins() {
     let rocket = worked_example(CrossSection::Square, true);
-    // physics.md §4.5: (M, C_Nα total, X_cp m, margin with CG at 0.95 m)
+    // Physics reference §4.5: (M, C_Nα total, X_cp m, margin with CG at 0.95 m)
     for (mach, cn, cp, margin) in [
         (0.0, 11.49321, 1.16675, 2.17),
         (0.3, 11.57936, 1.16837, 2.18),
@@ -92,7 +92,7 @@ fn the_whole_rocket_has_the_sheets_slopes_centres_and_margins() {
 fn body_lift_moves_the_cp_forward_as_the_sheet_tabulates() {
     let rocket = worked_example(CrossSection::Square, true);
     let mut surfaces = Vec::new();
-    // physics.md §4.5 at Mach 0.3: (α°, C_Nα total, X_cp m, C_N)
+    // Physics reference §4.5 at Mach 0.3: (α°, C_Nα total, X_cp m, C_N)
     for (deg, cn_alpha, cp, cn) in
         [(2.0, 12.26366, 1.14770, 0.42808), (5.0, 13.28494, 1.12090, 1.15933), (10.0, 14.95951, 1.08505, 2.61093)]
     {
@@ -114,7 +114,7 @@ fn body_lift_moves_the_cp_forward_as_the_sheet_tabulates() {
 
 #[test]
 fn the_drag_builds_up_as_the_sheet_says() {
-    // physics.md §5.4, sea level, Mach 0.3 (v = 102.088 m/s), regular paint: friction 0.30520 with
+    // Physics reference §5.4, sea level, Mach 0.3 (v = 102.088 m/s), regular paint: friction 0.30520 with
     // OpenRocket's code form factor, base 0.13170, fins 0.08653 / 0.01313 / 0.00306.
     let tol = 5e-5;
     for (section, fins) in

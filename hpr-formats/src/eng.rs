@@ -1,4 +1,4 @@
-//! The RASP `.eng` reader (physics.md §7.1; ThrustCurve.org, "RASP File Format").
+//! The RASP `.eng` reader (Physics reference §7.1; ThrustCurve.org, "RASP File Format").
 //!
 //! A file holds one motor or several. Each is a block of `;` comment lines, a header of seven
 //! fields — `name diameter_mm length_mm delays propellant_kg total_kg manufacturer` — and

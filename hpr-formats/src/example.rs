@@ -1,4 +1,4 @@
-//! The bundled example: the Python page's first flight, built exactly as "A first flight"
+//! The bundled example: the book's Python chapter's first flight, built exactly as "A first flight"
 //! builds it. `hpr sim` with no file flies it; the book's Getting started shows it.
 //!
 //! A 54 mm airframe with a 0.22 m ABS tangent-ogive nose (1.5 mm wall, no shoulder), a 0.9 m

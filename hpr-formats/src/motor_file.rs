@@ -23,9 +23,9 @@ pub struct MotorBlock {
 /// The two motor-file formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MotorFileFormat {
-    /// RASP `.eng` (physics.md §7.1).
+    /// RASP `.eng` (Physics reference §7.1).
     Eng,
-    /// RockSim `.rse` XML (physics.md §7.2).
+    /// RockSim `.rse` XML (Physics reference §7.2).
     Rse,
 }
 
@@ -143,7 +143,7 @@ pub(crate) fn parse_number(field: &str, what: &str) -> std::result::Result<f64, 
 /// The delays of a RASP header field or a RockSim `delays` attribute: seconds separated by
 /// `-` or `,`. `P` (plugged) and `None` mean no charge and give no delay; a value of 99 s or
 /// more is the formats' placeholder for "none" and is dropped (as OpenRocket does,
-/// physics.md §7.1). The delays come back sorted, each once.
+/// Physics reference §7.1). The delays come back sorted, each once.
 pub(crate) fn parse_delays(field: &str) -> std::result::Result<Vec<f64>, String> {
     let mut delays_s = Vec::new();
     for token in field.split(['-', ',']).map(str::trim).filter(|token| !token.is_empty()) {

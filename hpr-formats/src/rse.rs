@@ -1,10 +1,10 @@
-//! The RockSim `.rse` reader (physics.md §7.2; OpenRocket wiki, "RSE File").
+//! The RockSim `.rse` reader (Physics reference §7.2; OpenRocket wiki, "RSE File").
 //!
 //! An `<engine-database>` holds an `<engine-list>` of `<engine>` elements, each with its facts
 //! as attributes — `code`, `mfg`, `dia` and `len` in mm, `initWt` and `propWt` in g, `delays`
 //! as comma-separated seconds — an optional `<comments>` and a `<data>` of `<eng-data t= f=/>`
 //! points (s, N). The points' `m` and `cg` columns are not read: the motor recomputes its
-//! propellant from the impulse delivered (physics.md §7.3 recommends it; where a file's `m`
+//! propellant from the impulse delivered (Physics reference §7.3 recommends it; where a file's `m`
 //! column was checked it equals that rule) and keeps its centre of mass at half its length.
 //! Other attributes (`Itot`, `avgThrust`, the plot settings) are ignored: hpr works them out
 //! from the curve.

@@ -82,7 +82,7 @@ fn the_bundle_names_each_motor_by_its_line_shared_data() {
 
 #[test]
 fn the_rse_mass_column_is_the_impulse_rule_shared_data() {
-    // physics.md §7.2: RocketPy's E18 file lists the propellant left, which equals m_p0 (1 − I/I_tot).
+    // Physics reference §7.2: RocketPy's E18 file lists the propellant left, which equals m_p0 (1 − I/I_tot).
     let Some(data) = shared_data() else { return };
     let Some(file) =
         motor_files(&data.join("motor-corpus")).into_iter().find(|f| f.ends_with("rse_motor_example_file.rse"))

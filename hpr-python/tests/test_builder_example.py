@@ -1,5 +1,5 @@
 """The builder's example rocket (hpr-engine/examples/builder.rs) made in Python: it prints what
-the Rust example prints, digit for digit, and the margin moves as the Python page says between
+the Rust example prints, digit for digit, and the margin moves as the book's Python chapter says between
 it and the page's first rocket."""
 
 import pytest

@@ -1,7 +1,7 @@
 //! What `hpr sim` and `hpr mc` share: the design to fly, the site, the rail, the wind, gravity
 //! and a drag table, as flags, and how they become a rocket, an environment and flight options.
 //!
-//! Without a file, the bundled example rocket flies in its own conditions (the Python page's
+//! Without a file, the bundled example rocket flies in its own conditions (the book's Python chapter's
 //! first flight). With one, the conditions the file stores (an `.ork`'s simulation) are the
 //! defaults, and where it stores none: a pad at 0° N, 0° E, 0 m, a vertical 1.5 m rail and calm
 //! air, the same defaults as the Python classes' where they have them. A flag always wins.
@@ -244,7 +244,7 @@ struct Defaults {
 }
 
 impl Defaults {
-    /// The bundled example's own: the Python page's first flight.
+    /// The bundled example's own: the book's Python chapter's first flight.
     fn example() -> Self {
         Self {
             latitude_deg: example::LATITUDE_DEG,

@@ -1,6 +1,6 @@
 //! `hpr sim`: fly one rocket and say what happened.
 //!
-//! With no file it flies the bundled example (the Python page's first flight); with a design
+//! With no file it flies the bundled example (the book's Python chapter's first flight); with a design
 //! file (`.ork`, `.hpr`/`.hprz`, a rocket's JSON) it flies that (the flags are `setup`'s,
 //! shared with `hpr mc`). A summary for people by default, the whole record
 //! as JSON with `--json`, the recording to a file with `--export`, and with `--repeat N` the

@@ -7,7 +7,7 @@ use crate::rocket::shape::Profile;
 /// Intervals of the Simpson's-rule integrals along a part.
 const INTERVALS: usize = 512;
 
-/// Galejs's body-lift constant K = 1.1 (OpenRocket technical documentation §3.2.1, physics.md
+/// Galejs's body-lift constant K = 1.1 (OpenRocket technical documentation §3.2.1, Physics reference
 /// §4.4).
 pub const BODY_LIFT_K: f64 = 1.1;
 
@@ -89,7 +89,7 @@ impl BodySection {
     }
 
     /// Barrowman's normal-force slope at small angles, C_Nα = 2(A_aft − A_fore)/A_ref, per rad
-    /// (physics.md §4.1; Mach-independent, as OpenRocket and RocketPy take it).
+    /// (Physics reference §4.1; Mach-independent, as OpenRocket and RocketPy take it).
     pub fn cn_alpha_per_rad(&self, reference_area_m2: f64) -> f64 {
         let pi = std::f64::consts::PI;
         2.0 * pi * (self.r_aft_m.powi(2) - self.r_fore_m.powi(2)) / reference_area_m2
@@ -116,7 +116,7 @@ impl BodySection {
 
 /// The body-lift normal-force slope of a part at angle of attack `alpha_rad`: Galejs's
 /// C_N = K (A_plan/A_ref) sin²α as C_N/α, acting at the planform centroid (OpenRocket
-/// technical documentation §3.2.1, physics.md §4.4). Zero at α = 0.
+/// technical documentation §3.2.1, Physics reference §4.4). Zero at α = 0.
 ///
 /// Below Mach 0.05 and above 45° (a rocket nearly at rest, or tumbling slowly) OpenRocket fades
 /// it by (M/0.05)², so a rocket leaving the pad sideways in a wind is not thrown by it
@@ -172,7 +172,7 @@ mod tests {
         }
     }
 
-    /// X_n/L for the shapes of physics.md §4.1.
+    /// X_n/L for the shapes of Physics reference §4.1.
     #[test]
     fn the_given_sine_gives_the_same_numbers_bit_for_bit() {
         for alpha_deg in [-80.0, -2.0, -1e-9, 0.0, 1e-8, 1e-5, 0.5, 3.0, 44.0, 46.0, 90.0] {
@@ -224,7 +224,7 @@ mod tests {
 
     #[test]
     fn the_boattail_has_the_closed_form_cp() {
-        // physics.md §4.1: 0.10 → 0.08 m over 0.06 m, d = 0.10: C_Nα = −0.72, X − X_front = 0.028889.
+        // Physics reference §4.1: 0.10 → 0.08 m over 0.06 m, d = 0.10: C_Nα = −0.72, X − X_front = 0.028889.
         let tail = BodySection {
             x_fore_m: 1.0,
             length_m: 0.06,
@@ -239,7 +239,7 @@ mod tests {
 
     #[test]
     fn body_lift_has_the_sheets_slope() {
-        // physics.md §4.5 at α = 2°: nose 0.020111 m² + tube 0.12 m² on A_ref 7.854e-3 → 0.68471.
+        // Physics reference §4.5 at α = 2°: nose 0.020111 m² + tube 0.12 m² on A_ref 7.854e-3 → 0.68471.
         let slope = body_lift_cn_alpha(0.020111 + 0.12, 7.8540e-3, 2f64.to_radians(), 0.3);
         assert!((slope - 0.68471).abs() < 1e-4);
         // Nearly at rest and sideways, it fades with the square of the Mach number.

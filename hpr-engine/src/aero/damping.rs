@@ -4,11 +4,11 @@
 use super::fins::FinSetAero;
 
 /// OpenRocket's extra damping factor: its code triples the thesis's sum "for a more realistic
-/// apogee turn" (physics.md §3.3).
+/// apogee turn" (Physics reference §3.3).
 const OPENROCKET_FACTOR: f64 = 3.0;
 
 /// The damping moment coefficient (on A_ref·d) against a pitch or yaw rate, as OpenRocket's
-/// `BarrowmanCalculator` computes it from Niskanen's thesis §3.2.3 (physics.md §3.3 (b)):
+/// `BarrowmanCalculator` computes it from Niskanen's thesis §3.2.3 (Physics reference §3.3 (b)):
 ///
 /// - body: `0.275 d̄ (x_cg⁴ + (L − x_cg)⁴) / (A_ref d) · (ω/v)²`, with d̄ the body's planform area
 ///   over its length;
@@ -55,7 +55,7 @@ mod tests {
 
     #[test]
     fn the_damping_sums_body_and_fins_and_opposes_the_rate() {
-        // physics.md §4.5's rocket: 1.5 m, d = 0.1, four fins of 0.015 m², CG at 0.95 m.
+        // Physics reference §4.5's rocket: 1.5 m, d = 0.1, four fins of 0.015 m², CG at 0.95 m.
         let planform = Planform::Trapezoidal { root_chord_m: 0.2, tip_chord_m: 0.1, span_m: 0.1, sweep_m: 0.1 };
         let fins =
             [FinSetAero::new(FinGeometry::new(&planform).unwrap(), 4, 0.05, 1.3, 0.0, 2.0 * std::f64::consts::PI)];

@@ -1,9 +1,9 @@
 //! hpr's own zero-lift drag: the build-up of OpenRocket's technical documentation (Niskanen
-//! 2013, §3.4 and Appendix B) as physics.md §5 states it.
+//! 2013, §3.4 and Appendix B) as Physics reference §5 states it.
 //!
 //! C_D0 = friction + body pressure + base + fin pressure + protrusions, each on the reference
 //! area. Trusted subsonic, up to [`super::VALIDATED_MACH_LIMIT`]: checked against the worked
-//! example of physics.md §5.4 and compared with OpenRocket's stored drag (the book's
+//! example of Physics reference §5.4 and compared with OpenRocket's stored drag (the book's
 //! "How a flight is simulated"). Above it the terms keep their transonic and supersonic forms
 //! (base 0.25/M, the stagnation coefficient's supersonic branch, the fins' leading-edge
 //! branches, the noses' and shoulders' wave drag of [`super::nose_pressure`]); coasting, they
@@ -140,7 +140,7 @@ pub struct DragBreakdown {
 }
 
 /// Turbulent flat-plate skin friction with the roughness limit and compressibility
-/// (physics.md §5.1; Niskanen eqs. 3.76-3.80 and OpenRocket's blend over Mach 0.9-1.1).
+/// (Physics reference §5.1; Niskanen eqs. 3.76-3.80 and OpenRocket's blend over Mach 0.9-1.1).
 ///
 /// `C_f = 1/(1.50 ln R − 5.6)²` (0.0148 below R = 10⁴) and the roughness-limited
 /// `C_f,r = 0.032 (ε/L)^0.2`, each corrected for compressibility, the larger taken.
@@ -225,7 +225,7 @@ impl RoughFrictions {
 }
 
 /// The stagnation-pressure coefficient of a bluff forward-facing surface,
-/// `0.85·q_stag/q` (physics.md §5.2, Niskanen eq. 3.81).
+/// `0.85·q_stag/q` (Physics reference §5.2, Niskanen eq. 3.81).
 pub fn stagnation_cd(mach: f64) -> f64 {
     let m2 = mach * mach;
     let ratio = if mach <= 1.0 {
@@ -236,7 +236,7 @@ pub fn stagnation_cd(mach: f64) -> f64 {
     0.85 * ratio
 }
 
-/// Base drag, `0.12 + 0.13M²` below Mach 1 and `0.25/M` above (physics.md §5.3, Niskanen
+/// Base drag, `0.12 + 0.13M²` below Mach 1 and `0.25/M` above (Physics reference §5.3, Niskanen
 /// eq. 3.94).
 pub fn base_cd(mach: f64) -> f64 {
     if mach < 1.0 {
@@ -246,7 +246,7 @@ pub fn base_cd(mach: f64) -> f64 {
     }
 }
 
-/// A rounded fin leading edge's pressure coefficient on the edge's frontal area (physics.md
+/// A rounded fin leading edge's pressure coefficient on the edge's frontal area (Physics reference
 /// §5.2, Niskanen eq. 3.89).
 fn rounded_leading_edge_cd(mach: f64) -> f64 {
     if mach < 0.9 {
@@ -325,7 +325,7 @@ impl DragBuildUp {
         let c_base = base_cd(mach);
         let c_stag = stagnation_cd(mach);
         // Body friction's form factor 1 + 1/(2 f_B), f_B = L/R as OpenRocket's code takes it
-        // (the thesis writes L/d; physics.md §5.1).
+        // (the thesis writes L/d; Physics reference §5.1).
         let fineness = if self.max_radius_m > 0.0 { self.length_m / self.max_radius_m } else { f64::INFINITY };
         let body_form = 1.0 + 1.0 / (2.0 * fineness);
         let friction = SkinFriction::new(reynolds, mach);
@@ -381,7 +381,7 @@ impl DragBuildUp {
                 let bore_reynolds = reynolds * 2.0 * p.inner_radius_m / self.length_m;
                 tube_cd(p, mach, bore_reynolds) / a_ref
             } else {
-                // physics.md §5.3 (Niskanen eq. 3.92) with l = d, on the button's disc.
+                // Physics reference §5.3 (Niskanen eq. 3.92) with l = d, on the button's disc.
                 c_stag * PI * p.outer_radius_m.powi(2) / a_ref
             };
         }
@@ -396,7 +396,7 @@ mod tests {
 
     const A_REF: f64 = 7.8539816e-3;
 
-    /// The rocket of physics.md §4.5 with the given fin section.
+    /// The rocket of Physics reference §4.5 with the given fin section.
     fn worked_example(cross_section: CrossSection) -> DragBuildUp {
         DragBuildUp {
             reference_area_m2: A_REF,
@@ -454,7 +454,7 @@ mod tests {
 
     #[test]
     fn friction_has_the_sheets_numbers() {
-        // physics.md §5.4: R = 1.0483e7, turbulent 2.87566e-3, rough 4.22243e-3 → ×0.991.
+        // Physics reference §5.4: R = 1.0483e7, turbulent 2.87566e-3, rough 4.22243e-3 → ×0.991.
         let reynolds: f64 = 102.088 * 1.5 / 1.46072e-5;
         assert!((reynolds - 1.0483e7).abs() < 1e3);
         let turbulent = 1.0 / (1.50 * reynolds.ln() - 5.6f64).powi(2);

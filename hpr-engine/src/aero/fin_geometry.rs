@@ -58,7 +58,7 @@ impl FinGeometry {
         integrate(polygon)
     }
 
-    /// ∫ c(y)(r + y)² dy over the span, m⁴: the roll damping sum of physics.md §4.3 for a fin on
+    /// ∫ c(y)(r + y)² dy over the span, m⁴: the roll damping sum of Physics reference §4.3 for a fin on
     /// a body of radius `body_radius_m` (y measured from the axis).
     pub fn roll_damping_sum_m4(&self, body_radius_m: f64) -> f64 {
         strip_integral(&self.polygon_m, self.span_m, |y, segments| {
@@ -233,7 +233,7 @@ mod tests {
     use super::*;
 
     fn worked_example_fin() -> FinGeometry {
-        // physics.md §4.5: C_r 0.20, C_t 0.10, s 0.10, X_t 0.10.
+        // Physics reference §4.5: C_r 0.20, C_t 0.10, s 0.10, X_t 0.10.
         FinGeometry::new(&Planform::Trapezoidal { root_chord_m: 0.2, tip_chord_m: 0.1, span_m: 0.1, sweep_m: 0.1 })
             .unwrap()
     }

@@ -66,11 +66,11 @@ impl FinSetAero {
     /// One fin's normal-force slope on the reference area, per rad, at `mach` and (above the
     /// subsonic range) angle of attack `alpha_rad`.
     ///
-    /// - M ≤ 0.9: Diederich's semi-empirical formula as Barrowman uses it (physics.md §4.2,
+    /// - M ≤ 0.9: Diederich's semi-empirical formula as Barrowman uses it (Physics reference §4.2,
     ///   Niskanen eq. 3.40): with `a = a₀/β` the compressible 2-D slope and `F = 2π·AR/(a cos Γ_c)`,
     ///   `C_Nα,1 = a F (A_fin/A_ref) cos Γ_c / (2 + √(F² + 4))`; for `a₀ = 2π` this is
     ///   `2π (s²/A_ref) / (1 + √(1 + (β s²/(A_fin cos Γ_c))²))`.
-    /// - M ≥ 1.5: Busemann's third-order supersonic theory (physics.md §4.3):
+    /// - M ≥ 1.5: Busemann's third-order supersonic theory (Physics reference §4.3):
     ///   `(A_fin/A_ref)(K₁ + K₂α + K₃α²)`.
     /// - between: a cubic matching both formulas' values and slopes at the ends (hpr's own
     ///   bridge; OpenRocket uses a polynomial with the same end conditions). Unvalidated.
@@ -118,7 +118,7 @@ impl FinSetAero {
 
     /// The factor from one fin to the set: N/2 (the mean of Σ sin² over roll angles, exact for
     /// three or more evenly spaced fins) times the fin-fin interference factor for 5 to 8 and
-    /// more fins (physics.md §4.2).
+    /// more fins (Physics reference §4.2).
     pub fn count_factor(&self) -> f64 {
         let n = self.count;
         let interference = match n {
@@ -132,7 +132,7 @@ impl FinSetAero {
         0.5 * f64::from(n) * interference
     }
 
-    /// Body interference K_T(B) = 1 + r_t/(s + r_t) (physics.md §4.2).
+    /// Body interference K_T(B) = 1 + r_t/(s + r_t) (Physics reference §4.2).
     pub fn body_interference(&self) -> f64 {
         1.0 + self.body_radius_m / (self.geometry.span_m + self.body_radius_m)
     }
@@ -145,7 +145,7 @@ impl FinSetAero {
     }
 
     /// The centre of pressure aft of the nose tip, m: the MAC's quarter point below Mach 0.5,
-    /// `x/c̄ = (AR β − 0.67)/(2 AR β − 1)` from Mach 2 (physics.md §4.3), a cubic between that
+    /// `x/c̄ = (AR β − 0.67)/(2 AR β − 1)` from Mach 2 (Physics reference §4.3), a cubic between that
     /// matches value and slope at both ends (hpr's own bridge; unvalidated).
     pub fn cp_m(&self, mach: f64) -> f64 {
         let g = &self.geometry;
@@ -169,14 +169,14 @@ impl FinSetAero {
     }
 
     /// Roll-forcing coefficient per radian of cant, C_lf,δ = N (ȳ_MAC + r_t) C_Nα,1 / d
-    /// (Niskanen eq. 3.66 with the body radius added as its derivation gives, physics.md §4.6).
+    /// (Niskanen eq. 3.66 with the body radius added as its derivation gives, Physics reference §4.6).
     pub fn roll_forcing_per_rad(&self, mach: f64, reference_area_m2: f64, reference_diameter_m: f64) -> f64 {
         let single = self.cn_alpha_single_per_rad(mach, 0.0, reference_area_m2);
         f64::from(self.count) * (self.geometry.mac_span_position_m + self.body_radius_m) * single / reference_diameter_m
     }
 
     /// Roll-damping coefficient per unit of ω·d/(2v) (negative), from Niskanen's subsonic
-    /// C_ld = N C_Nα0 ω/(A_ref d v) Σ cᵢξᵢ²Δξᵢ with C_Nα0 = a₀/β (eqs. 3.68-3.69, physics.md
+    /// C_ld = N C_Nα0 ω/(A_ref d v) Σ cᵢξᵢ²Δξᵢ with C_Nα0 = a₀/β (eqs. 3.68-3.69, Physics reference
     /// §3.3): C_lp = −2 N C_Nα0 Σ/(A_ref d²), Σ = ∫c(y)(r_t + y)² dy.
     pub fn roll_damping(&self, mach: f64, reference_area_m2: f64, reference_diameter_m: f64) -> f64 {
         let slope = self.lift_slope_2d_per_rad / beta(mach);
@@ -239,7 +239,7 @@ mod tests {
         let quarter = fins.x_root_le_m + g.mac_leading_edge_m + 0.25 * g.mac_length_m;
         assert_eq!(fins.cp_m(0.0), quarter);
         assert_eq!(fins.cp_m(0.5), quarter);
-        // From Mach 2: x/c̄ = (AR β − 0.67)/(2 AR β − 1), physics.md §4.3.
+        // From Mach 2: x/c̄ = (AR β − 0.67)/(2 AR β − 1), Physics reference §4.3.
         let ar_beta = g.aspect_ratio() * 3f64.sqrt();
         let fraction = (ar_beta - 0.67) / (2.0 * ar_beta - 1.0);
         assert!((fins.cp_m(2.0) - (fins.x_root_le_m + g.mac_leading_edge_m + fraction * g.mac_length_m)).abs() < 1e-12);
@@ -250,7 +250,7 @@ mod tests {
 
     #[test]
     fn the_roll_coefficients_give_the_sheets_steady_roll() {
-        // physics.md §4.6: C_lf,δ = 13.44872 per rad at M ≈ 0; steady roll at 100 m/s and 1° of
+        // Physics reference §4.6: C_lf,δ = 13.44872 per rad at M ≈ 0; steady roll at 100 m/s and 1° of
         // cant 5.030 rad/s, where forcing equals damping: ω = 2v C_lf δ / (−C_lp d).
         let fins = worked_example();
         let forcing = fins.roll_forcing_per_rad(0.0, A_REF, 0.1);

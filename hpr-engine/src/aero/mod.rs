@@ -1,9 +1,9 @@
 //! hpr's own aerodynamics: Barrowman's normal force and centre of pressure per part, as
 //! OpenRocket extends it (body lift, compressibility), roll forcing and damping, and the drag
-//! build-up of physics.md §5.
+//! build-up of Physics reference §5.
 //!
 //! Trusted range: the subsonic models have been checked against the worked examples of
-//! physics.md §4.5-§5.4 and against RocketPy's Calisto (Mach below 0.8); above
+//! Physics reference §4.5-§5.4 and against RocketPy's Calisto (Mach below 0.8); above
 //! [`VALIDATED_MACH_LIMIT`] the formulas go on (blended fin theory, supersonic base and
 //! stagnation terms, the noses' wave drag); there the drag terms have been compared with
 //! OpenRocket's working of the same build-up only (not with flight), and boattails have no wave
@@ -27,7 +27,7 @@ pub fn beta(mach: f64) -> f64 {
     (1.0 - mach * mach).abs().sqrt().max(0.25)
 }
 
-/// OpenRocket's scaling of the axial force coefficient with angle of attack (physics.md §5.3,
+/// OpenRocket's scaling of the axial force coefficient with angle of attack (Physics reference §5.3,
 /// `BarrowmanCalculator.calculateAxialCD`): `C_A = f(α) C_D0`, `f` rising from 1 at 0° to 1.3
 /// at 17° and falling to 0 at 90°, with zero slope at the knots; mirrored with its sign flipped
 /// beyond 90° (flying backwards).

@@ -1,4 +1,4 @@
-//! Launch-frame offsets to latitude and longitude on the WGS 84 ellipsoid (`physics.md` §2.3,
+//! Launch-frame offsets to latitude and longitude on the WGS 84 ellipsoid (Physics reference §2.3,
 //! steps 1–3): the pad's ECEF position, the east/north/up offset added along the pad's local
 //! axes, and the geodetic latitude found by fixed-point iteration (it contracts by about e² a
 //! pass; eight passes reach 1e-12 rad).
@@ -47,7 +47,7 @@ mod tests {
 
     #[test]
     fn offsets_match_the_reference_sheet() {
-        // physics.md §2.3 test values, site 45° N, 0° E, sea level.
+        // Physics reference §2.3 test values, site 45° N, 0° E, sea level.
         let (lat, lon, h) = offset_to_geodetic(45.0, 0.0, 0.0, 10_000.0, 0.0, 3_000.0);
         assert!(
             (lat - 44.999930).abs() < 1e-6 && (lon - 0.126768).abs() < 1e-6 && (h - 3007.822).abs() < 1e-3,

@@ -1,10 +1,10 @@
 //! The Dormand–Prince 5(4) embedded Runge–Kutta pair with its continuous extension.
 //!
 //! Source: J. R. Dormand and P. J. Prince, "A family of embedded Runge–Kutta formulae",
-//! J. Comput. Appl. Math. 6 (1980) 19–26 (the tableau, `physics.md` §8.1); the 4th-order dense
+//! J. Comput. Appl. Math. 6 (1980) 19–26 (the tableau, Physics reference §8.1); the 4th-order dense
 //! output is Shampine's (L. F. Shampine, "Some practical Runge–Kutta formulas", Math. Comp. 46
 //! (1986) 135–150) in the form of Hairer, Nørsett and Wanner, *Solving Ordinary Differential
-//! Equations I*, 2nd ed., §II.6. Step-size control as §II.4 and `physics.md` §8.1: a mixed
+//! Equations I*, 2nd ed., §II.6. Step-size control as §II.4 and Physics reference §8.1: a mixed
 //! absolute/relative RMS error norm, a safety factor of 0.9 and growth limited to [0.2, 10].
 //!
 //! The stepper works on fixed-size arrays so a step allocates nothing. It knows nothing of

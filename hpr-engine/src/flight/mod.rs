@@ -51,7 +51,7 @@ use crate::known_issues::{self, IssueWarning};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum RailExit {
-    /// The aft-most guide (the physical exit, `physics.md` §3.5): travel = rail length − the aft
+    /// The aft-most guide (the physical exit, Physics reference §3.5): travel = rail length − the aft
     /// guide's distance above the rocket's aft end (the aft end itself when there are no guides).
     #[default]
     AftGuide,

@@ -127,7 +127,7 @@ pub struct Recording {
     rows: Vec<Sample>,
 }
 
-/// The rows a recording makes room for at the start: a flight of the Python page's first
+/// The rows a recording makes room for at the start: a flight of the book's Python chapter's first
 /// rocket or RocketPy's Calisto, rail to ground, records 400-500 rows, and a room that grows
 /// by doubling from a few rows copies the rows it holds at every doubling.
 const ROWS_RESERVED: usize = 512;

@@ -1,6 +1,6 @@
 //! The flight's state vector and the attitude algebra on it.
 //!
-//! State order (RocketPy's, `physics.md` §3.2): position of the centre of mass in the launch
+//! State order (RocketPy's, Physics reference §3.2): position of the centre of mass in the launch
 //! east-north-up frame (m), its velocity (m/s), the attitude quaternion body → launch (scalar
 //! first) and the body rates ω₁, ω₂, ω₃ (rad/s, body axes, b₃ toward the nose).
 
@@ -45,7 +45,7 @@ pub fn quaternion(y: &StateVector) -> [f64; 4] {
     }
 }
 
-/// The rotation matrix K, body → launch, of a unit quaternion (`physics.md` §3.1).
+/// The rotation matrix K, body → launch, of a unit quaternion (Physics reference §3.1).
 pub fn body_to_launch(e: &[f64; 4]) -> Matrix3<f64> {
     let [e0, e1, e2, e3] = *e;
     Matrix3::new(
@@ -61,7 +61,7 @@ pub fn body_to_launch(e: &[f64; 4]) -> Matrix3<f64> {
     )
 }
 
-/// ė = ½ e ⊗ (0, ω) (`physics.md` §3.1).
+/// ė = ½ e ⊗ (0, ω) (Physics reference §3.1).
 pub fn quaternion_rate(e: &[f64; 4], omega: &Vector3) -> [f64; 4] {
     let [e0, e1, e2, e3] = *e;
     let (w1, w2, w3) = (omega.x, omega.y, omega.z);

@@ -1,4 +1,4 @@
-//! The builder's `add_*` calls: the Python page's arguments and defaults, each a thin layer over
+//! The builder's `add_*` calls: the book's Python chapter's arguments and defaults, each a thin layer over
 //! [`Rocket::add_component`] that looks the material up by id and places the part on the body
 //! part before it.
 

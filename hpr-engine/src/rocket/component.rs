@@ -250,7 +250,7 @@ pub enum Planform {
     },
 }
 
-/// A fin's cross-section, which sets its leading and trailing edge drag (physics.md §5.2).
+/// A fin's cross-section, which sets its leading and trailing edge drag (Physics reference §5.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum CrossSection {

@@ -113,7 +113,7 @@ mod tests {
         Rocket::from_json(&std::fs::read_to_string(CALISTO).unwrap()).unwrap()
     }
 
-    /// A rocket of parts whose masses are all worked out (the Python page's first, with hpr's
+    /// A rocket of parts whose masses are all worked out (the book's Python chapter's first, with hpr's
     /// example motor).
     fn built() -> Rocket {
         use crate::rocket::{FinOptions, MassOptions, MotorTubeOptions, NoseOptions, NoseShape, Position, TubeOptions};

@@ -1,7 +1,7 @@
 //! The rocket: its design (a list of [`Component`]s, motors, parachutes and overrides), the
 //! builder's `add_*` calls over it, and what it answers: mass properties, stability, drag.
 //!
-//! Build one part by part from the nose back, as the Python page does:
+//! Build one part by part from the nose back, as the book's Python chapter does:
 //!
 //! ```
 //! use hpr_engine::rocket::{FinOptions, NoseOptions, NoseShape, Rocket, TubeOptions};

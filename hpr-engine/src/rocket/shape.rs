@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 /// | `haack` | `√((θ − sin 2θ / 2 + C sin³θ)/π)`, `θ = acos(1 − 2ξ)` | `C` ∈ [0, 2/3], 0 = von Kármán (default), 1/3 = LV-Haack |
 ///
 /// Sources: the curves as tabulated by Niskanen (OpenRocket technical documentation, 2013,
-/// Appendix A) and physics.md §4.1. The ogive's `x_c` is the axial position of the arc's
+/// Appendix A) and Physics reference §4.1. The ogive's `x_c` is the axial position of the arc's
 /// centre aft of the tip, so `p` means the same as OpenRocket's ogive shape parameter.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -25,7 +25,7 @@ pub struct Margin {
 
 impl Rocket {
     /// The margin at `time_s` since launch and `mach`: Barrowman's CP of every lifting part
-    /// (physics.md §4: X_cp = Σ X_i C_Nα,i / Σ C_Nα,i at α = 0, so without body lift) against the
+    /// (Physics reference §4: X_cp = Σ X_i C_Nα,i / Σ C_Nα,i at α = 0, so without body lift) against the
     /// centre of gravity then.
     pub fn margin(&self, time_s: f64, mach: f64) -> Result<Margin> {
         hpr_api::require_non_negative("a Mach number", mach, "")?;
@@ -45,7 +45,7 @@ impl Rocket {
         })
     }
 
-    /// The static margin in calibres at `time_s` and `mach` (the Python page's
+    /// The static margin in calibres at `time_s` and `mach` (the book's Python chapter's
     /// `static_margin_cal(0.0, 0.3)`).
     pub fn static_margin_cal(&self, time_s: f64, mach: f64) -> Result<f64> {
         Ok(self.margin(time_s, mach)?.margin_cal)

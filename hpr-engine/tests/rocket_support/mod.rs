@@ -1,4 +1,4 @@
-//! Rockets the tests build: the Python page's first rocket and the builder's example, flying the
+//! Rockets the tests build: the book's Python chapter's first rocket and the builder's example, flying the
 //! Cesaroni H54 whose thrust curve is copied here so the tests need no catalogue.
 
 #![allow(dead_code)]

@@ -2,7 +2,7 @@
 //! designation, and the common name (`H54`) found in it.
 //!
 //! Designations follow `[total impulse N·s] CLASS average-thrust [propellant] - delay`
-//! (physics.md §7.4), with each maker's own habits: Cesaroni writes `168-H54-WH_LB-10A` or
+//! (Physics reference §7.4), with each maker's own habits: Cesaroni writes `168-H54-WH_LB-10A` or
 //! `512I285`, AeroTech `K1000T-P`, Estes `B6-0`, HyperTEK `2800CC172L-L540`.
 
 /// A manufacturer's name for comparing: lower case, letters and digits only.

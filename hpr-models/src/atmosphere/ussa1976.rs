@@ -214,7 +214,7 @@ mod tests {
     use super::*;
 
     /// Geometric height (m), T (K), p (Pa), ρ (kg/m³), a (m/s), μ (Pa·s), printed to 13 digits
-    /// by `/work/shared/reference/ussa1976_table.py` (the rows of physics.md §1.5, then heights
+    /// by an independent script of the standard's equations (the rows of Physics reference §1.5, then heights
     /// the table does not hold; the rows below 0 m extend layer 0 with the same equations).
     const REFERENCE: [(f64, f64, f64, f64, f64, f64); 22] = [
         (0.0, 2.881500000000e+02, 1.013250000000e+05, 1.224999155888e+00, 3.402941077869e+02, 1.789380278078e-05),
@@ -264,8 +264,8 @@ mod tests {
     }
 
     #[test]
-    fn the_printed_table_of_physics_md_agrees_to_1e_5() {
-        // physics.md §1.5 as printed: p, ρ, a and T to six digits (μ has only five, so it is
+    fn the_printed_reference_table_agrees_to_1e_5() {
+        // Physics reference §1.5 as printed: p, ρ, a and T to six digits (μ has only five, so it is
         // checked against the script's digits above).
         let printed = [
             (0.0, 288.150, 101_325.0, 1.22500, 340.294),

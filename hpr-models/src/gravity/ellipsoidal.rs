@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::wgs84::{ellipsoid_normal_ecef, normal_gravity_m_s2, require_finite_position, LaunchFrame};
 
 /// WGS 84 normal gravity as a vector that turns with the rocket's position over the ellipsoid
-/// (NIMA TR8350.2, 3rd ed., ch. 4; the steps of physics.md §2.3). The position in the launch
+/// (NIMA TR8350.2, 3rd ed., ch. 4; the steps of Physics reference §2.3). The position in the launch
 /// east-north-up frame is carried to Earth-fixed coordinates (eq. 4-14), converted to geodetic
 /// latitude, longitude and height, and gravity there is the closed ellipsoidal-harmonic formula
 /// (eqs. 4-4 to 4-11, exact at any height) pointing down the local ellipsoid normal, expressed
@@ -76,8 +76,8 @@ mod tests {
     }
 
     #[test]
-    fn physics_md_launch_frame_values_at_45_degrees() {
-        // physics.md §2.3, site 45° N, 0° E, 0 m; printed to 1e-6 m/s², so half a unit of
+    fn the_launch_frame_values_at_45_degrees_are_the_references() {
+        // Physics reference §2.3, site 45° N, 0° E, 0 m; printed to 1e-6 m/s², so half a unit of
         // rounding (and a hair) is all the first three rows get. At 50 km out the reference's
         // up component is 7e-7 m/s² from this model's, more than its rounding: that row alone
         // is held to 1.5e-6.
@@ -97,7 +97,7 @@ mod tests {
     }
 
     #[test]
-    fn physics_md_geodetic_positions_downrange() {
+    fn the_geodetic_positions_downrange_are_the_references() {
         use super::super::wgs84::Geodetic;
         let frame = LaunchFrame::new(&Site { latitude_deg: 45.0, longitude_deg: 0.0, elevation_m: 0.0 }).unwrap();
         let point = Geodetic::from_ecef_m(&frame.to_ecef_m(&Vector3::new(50_000.0, 0.0, 10_000.0)));
@@ -119,7 +119,7 @@ mod tests {
 
     #[test]
     fn it_leans_back_toward_the_pad_by_the_angle_travelled() {
-        // Small-angle form of physics.md §2.3: g_east ≈ −γ x/(N₀ + h₀).
+        // Small-angle form of Physics reference §2.3: g_east ≈ −γ x/(N₀ + h₀).
         let site = Site { latitude_deg: 45.0, longitude_deg: 0.0, elevation_m: 0.0 };
         let g = at(site, 20_000.0, 0.0, 0.0);
         let n0_m = 6_388_838.3;

@@ -52,7 +52,7 @@ mod tests {
             assert_eq!((vertical.x, vertical.y), (0.0, 0.0));
             assert!((vertical.norm() - ellipsoidal.norm()).abs() < 1e-12);
         }
-        // physics.md §2.3: 50 km east and 10 km up of a 45° site is 10 195.345 m above the
+        // Physics reference §2.3: 50 km east and 10 km up of a 45° site is 10 195.345 m above the
         // ellipsoid, where g is (-0.076 377, 0.000 001, -9.774 515) m/s², so |g| = 9.774 813.
         let far = GravityContext { site, position_enu_m: Vector3::new(50_000.0, 0.0, 10_000.0) };
         assert!((Vertical {}.acceleration_enu_m_s2(&far).unwrap().z + 9.774_813).abs() < 1.5e-6);

@@ -9,7 +9,7 @@ use super::wgs84::{require_finite_position, taylor_m_s2, Geodetic};
 /// the second-order Taylor height correction of NIMA TR8350.2 eq. 4-3 in the height above sea
 /// level (the site's elevation plus the launch frame's z), along the launch frame's −z. This is
 /// what RocketPy's `Environment` uses when it is given no gravity (its `somigliana_gravity`,
-/// physics.md §2.2), so a flight meant to match RocketPy's should pick it.
+/// Physics reference §2.2), so a flight meant to match RocketPy's should pick it.
 ///
 /// Range: heights up to about 20 km, where the series is meant to hold (at 30 km it is still
 /// within 5e-7 of the closed formula); latitude within ±90°. It ignores how far the rocket
@@ -54,8 +54,8 @@ mod tests {
     use hpr_api::Site;
 
     #[test]
-    fn physics_md_table_of_somigliana_with_the_taylor_correction() {
-        // physics.md §2.2, m/s², printed to 1e-7 m/s².
+    fn the_reference_table_of_somigliana_with_the_taylor_correction() {
+        // Physics reference §2.2, m/s², printed to 1e-7 m/s².
         let table = [
             (0.0, [9.780_325_3, 9.777_238_4, 9.776_004_0, 9.749_520_6, 9.688_343_7]),
             (30.0, [9.793_247_3, 9.790_161_4, 9.788_927_4, 9.762_453_3, 9.701_298_6]),

@@ -4,7 +4,7 @@
 /// letter per doubling up to `O` (40 960 N·s), then `P` and beyond by the same doubling.
 ///
 /// Source: the NAR/TRA classes as tabulated by Niskanen, *OpenRocket technical documentation*
-/// (2013), Table 2.1 (physics.md §7.4): each class's upper bound is twice the previous one's,
+/// (2013), Table 2.1 (Physics reference §7.4): each class's upper bound is twice the previous one's,
 /// `A` ends at 2.5 N·s. A total impulse of zero or less, or not finite, has no class (`-`).
 pub fn impulse_class(total_impulse_ns: f64) -> &'static str {
     const LETTERS: [&str; 26] = [

@@ -12,7 +12,7 @@
 /// cylinder about their centres (e.g. J. L. Meriam & L. G. Kraige, *Engineering Mechanics:
 /// Dynamics*, Appendix B, table B-4). A thrust-curve file gives no grain geometry, so the model
 /// keeps the centre of mass fixed at half the length, as OpenRocket does for RASP motors
-/// (physics.md §7.1). It overstates the propellant's radius (the grain sits inside a liner and
+/// (Physics reference §7.1). It overstates the propellant's radius (the grain sits inside a liner and
 /// has a bore) and so its axial inertia by some tens of percent, which matters little beside
 /// the airframe's; the transverse inertia, dominated by `l²/12`, is close. Valid for any motor
 /// whose propellant fills its casing's length; a motor with a long empty forward closure, a

@@ -14,7 +14,7 @@ use super::mass_model::MotorMassModel;
 ///
 /// `points` are `[time_s, thrust_n]` pairs with increasing times from ignition. A curve that
 /// does not start at 0 s gets a `(0 s, 0 N)` point put in front of it, as the RASP format
-/// implies one (physics.md §7.1); the motor's [`ThrustCurveMotor::spec`] holds the curve with
+/// implies one (Physics reference §7.1); the motor's [`ThrustCurveMotor::spec`] holds the curve with
 /// that point. After the last point the motor is burnt out and gives no thrust.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -44,7 +44,7 @@ pub struct ThrustCurveSpec {
 /// A motor whose thrust is interpolated linearly on a curve of points and whose propellant
 /// burns in proportion to the impulse delivered.
 ///
-/// Model (physics.md §7.3, the constant effective exhaust velocity rule OpenRocket's motor
+/// Model (Physics reference §7.3, the constant effective exhaust velocity rule OpenRocket's motor
 /// loaders and RocketPy's `SolidMotor` use): with `I(t) = ∫₀ᵗ T dt` over the linearly
 /// interpolated curve (exact trapezoids) and `I_tot` its value at burnout, the propellant left
 /// is `m_p(t) = m_p0 (1 − I(t)/I_tot)` and the mass flow is `ṁ = T(t) m_p0 / I_tot`, that is
@@ -207,7 +207,7 @@ impl ThrustCurveMotor {
     }
 
     /// Total impulse over burn time, N (not NFPA 1125's average over the time above 5 % of
-    /// peak, whose rule is unconfirmed at its source: physics.md §7.4).
+    /// peak, whose rule is unconfirmed at its source: Physics reference §7.4).
     pub fn average_thrust_n(&self) -> f64 {
         self.info.total_impulse_ns / self.info.burn_time_s
     }
@@ -387,7 +387,7 @@ hpr_api::register_model! {
     Motor, ThrustCurveMotor,
     name: "thrust_curve",
     summary: "thrust interpolated linearly on a curve of points, propellant burnt in proportion to impulse delivered",
-    source: "RASP .eng / RockSim .rse conventions (ThrustCurve.org); mass from impulse at constant exhaust velocity (physics.md §7.3)",
+    source: "RASP .eng / RockSim .rse conventions (ThrustCurve.org); mass from impulse at constant exhaust velocity (Physics reference §7.3)",
     parameters: [
         Parameter { name: "manufacturer", unit: "-", default: None, summary: "the manufacturer, as the file gives it" },
         Parameter { name: "designation", unit: "-", default: None, summary: "the designation, as the file gives it" },
@@ -444,7 +444,7 @@ mod tests {
 
     #[test]
     fn m1670_impulse_and_propellant_match_the_reference_sheet() {
-        // physics.md §7.3, computed from the same 16 points (with the implied (0, 0)), printed
+        // Physics reference §7.3, computed from the same 16 points (with the implied (0, 0)), printed
         // to 0.01: half a unit of rounding is the tolerance.
         let motor = ThrustCurveMotor::new(m1670_spec()).unwrap();
         assert_eq!(motor.points().len(), 16);

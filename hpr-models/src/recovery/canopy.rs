@@ -90,15 +90,15 @@ const fn info(
 /// Every canopy type, in the order of the spec's list, with its drag coefficient C_D0 on the
 /// nominal (constructed) area S₀ = π D₀²/4, from T. W. Knacke, *Parachute Recovery Systems
 /// Design Manual*, NWC TP 6575 (1991), Tables 5-1 (solid textile canopies) and 5-2 (slotted
-/// canopies), as physics.md §6.1 transcribes them. The coefficient used is about the middle of
-/// Knacke's range (physics.md's "typical"), not a value of his; the cross and ringslot ranges
+/// canopies), as Physics reference §6.1 transcribes them. The coefficient used is about the middle of
+/// Knacke's range (the Physics reference's "typical"), not a value of his; the cross and ringslot ranges
 /// could not be checked against the manual itself. Knacke's values are for steady descent at
 /// low Mach number; porosity, suspension-line length and wear move a real canopy within (or
 /// beyond) the range.
 ///
 /// Hobby vendors often quote C_D on the inflated projected area, which is smaller, so their C_D
 /// is larger: C_D,p = C_D0 (D₀/D_p)², and with D_p/D₀ ≈ 0.66 a hemispherical canopy's 0.70
-/// becomes 1.6 (physics.md §6.1; the ratio is unconfirmed). A vendor's number goes in
+/// becomes 1.6 (Physics reference §6.1; the ratio is unconfirmed). A vendor's number goes in
 /// `drag_coefficient` only with the diameter that matches it.
 pub fn canopies() -> &'static [CanopyInfo] {
     &CANOPIES

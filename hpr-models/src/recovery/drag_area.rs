@@ -4,7 +4,7 @@ use hpr_api::{require_positive, HprError, Parameter, Recovery, RecoveryContext, 
 use serde::{Deserialize, Serialize};
 
 /// A recovery device with a fixed drag area C_D·S, the one number RocketPy's `Parachute` takes
-/// (`cd_s`, physics.md §6.3), and what a steady descent rate measures: C_D·S = 2mg/(ρv²). Like
+/// (`cd_s`, Physics reference §6.3), and what a steady descent rate measures: C_D·S = 2mg/(ρv²). Like
 /// [`super::CanopyRecovery`] it is fully open from deployment, at any Mach number. Range: the
 /// subsonic steady descent C_D·S is measured or quoted for; inflation and opening shock are
 /// not modelled. Units: m².
@@ -70,8 +70,8 @@ mod tests {
     use hpr_api::AirState;
 
     #[test]
-    fn it_gives_the_descent_rate_of_physics_md() {
-        // physics.md §6.2: 10 kg under C_D·S = 10 m² falls at 4.0014 m/s at sea level.
+    fn it_gives_the_reference_descent_rate() {
+        // Physics reference §6.2: 10 kg under C_D·S = 10 m² falls at 4.0014 m/s at sea level.
         let chute = DragAreaRecovery::new(10.0).unwrap();
         let context = RecoveryContext { time_since_deployment_s: 5.0, mach: 0.01, air: AirState::sea_level_standard() };
         let area_m2 = chute.drag_area_m2(&context).unwrap();

@@ -129,7 +129,7 @@ pub fn report_markdown(as_rocketpy: &[Comparison], own: &[Comparison]) -> String
          (RocketPy-Team/RocketPy#1186, open): its aerodynamic moments come out about the centre of mass mirrored \
          through the dry centre of mass, 2 × 0.13 m forward of the true centre of mass at ignition, so under power \
          Calisto weathercocks harder than Euler's equations say. Its jet damping lever is a quarter of the \
-         derivation's (physics.md §3.4). hpr flies both here (`MomentReference::RocketPy113`, \
+         derivation's (Physics reference §3.4). hpr flies both here (`MomentReference::RocketPy113`, \
          `JetDamping::RocketPy`) so the comparison tests the rest of the physics.\n"
     );
     tables(&mut out, as_rocketpy);

@@ -33,6 +33,8 @@ enum Command {
     Mc(Box<commands::mc::McArgs>),
     /// Find the ballast or dimension that puts the apogee (or a margin) on a chosen value.
     Solve(Box<commands::solve::SolveArgs>),
+    /// List the known errors of hpr's drag and stability, a line each, or explain one.
+    Issues(commands::issues::IssuesArgs),
 }
 
 fn main() -> ExitCode {
@@ -47,6 +49,7 @@ fn main() -> ExitCode {
         Command::Mc(args) => commands::mc::run(args),
         Command::Solve(args) => commands::solve::run(args),
         Command::Compare(args) => commands::compare::run(args),
+        Command::Issues(args) => commands::issues::run(args),
     };
     match result {
         Ok(output) => {

@@ -2,6 +2,7 @@
 
 pub mod compare;
 pub mod convert;
+pub mod issues;
 pub mod mc;
 pub mod model_flag;
 pub mod models;

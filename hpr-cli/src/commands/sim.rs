@@ -1,6 +1,6 @@
 //! `hpr sim`: fly one rocket and say what happened.
 //!
-//! With no file it flies the bundled example (the Python page's first flight); with a design
+//! With no file it flies the bundled example (the book's Python chapter's first flight); with a design
 //! file (`.ork`, `.hpr`/`.hprz`, a rocket's JSON) it flies that (the flags are `setup`'s,
 //! shared with `hpr mc`). A summary for people by default, the whole record
 //! as JSON with `--json`, the recording to a file with `--export`, and with `--repeat N` the
@@ -13,7 +13,8 @@ use std::time::Instant;
 use hpr_api::{HprError, Result};
 use hpr_engine::airframe::Airframe;
 use hpr_engine::environment::Environment;
-use hpr_engine::flight::{Flight, FlightOptions, COLUMNS};
+use hpr_engine::flight::{EventKind, Flight, FlightOptions, COLUMNS};
+use hpr_engine::known_issues::KNOWN_ISSUES;
 use hpr_engine::rocket::Rocket;
 
 use super::setup::{Setup, SetupArgs};
@@ -185,6 +186,13 @@ fn summary_text(
     let _ = writeln!(out, "\nevents");
     for event in flight.events() {
         let part = match (event.kind, event.index) {
+            (EventKind::Ignition, Some(index)) => rocket
+                .motors()
+                .get(index)
+                .map_or(String::new(), |m| format!(" ({})", m.motor.catalog_name().unwrap_or(m.motor.designation()))),
+            (EventKind::Separation, Some(index)) => {
+                rocket.stages().get(index).map_or(String::new(), |stage| format!(" ({})", stage.name))
+            }
             (_, Some(index)) => rocket.parachutes().get(index).map_or(String::new(), |p| format!(" ({})", p.name)),
             _ => String::new(),
         };
@@ -192,18 +200,32 @@ fn summary_text(
         let height = (event.sample.get("height_above_ground_m").unwrap_or(f64::NAN) * 10.0).round() / 10.0 + 0.0;
         let _ = writeln!(out, "  {:<11} {:9.3} s  {:8.1} m{part}", event.kind.name(), event.time_s, height);
     }
+    if !flight.bodies().is_empty() {
+        let _ = writeln!(out, "\nbodies (each to its own landing)");
+    }
+    for body in flight.bodies() {
+        let b = &body.summary;
+        let separated = body.separation_time_s.map_or("stays on top".to_string(), |t| format!("drops at {t:.2} s"));
+        let _ = writeln!(
+            out,
+            "  {:<14} {separated:<15} apogee {:7.1} m at {:6.2} s, top speed {:6.1} m/s, lands {:5.0} m from the pad at {:6.1} s, {:5.1} m/s descending",
+            body.name, b.apogee_m, b.apogee_time_s, b.max_speed_m_s, b.landing.distance_m, b.landing.time_s, b.landing.descent_rate_m_s
+        );
+    }
     for flag in flight.envelope_flags() {
         let _ = writeln!(out, "\nflag {}: {} (at {:.2} s)", flag.flag, flag.message, flag.time_s);
     }
-    for warning in flight.issue_warnings() {
-        let _ = writeln!(
-            out,
-            "\nknown issue {} ({}): {}\n  {}",
-            warning.issue,
-            warning.kind.name(),
-            warning.message,
-            warning.url
-        );
+    // A line an issue; `hpr issues N` and `--json` have the whole text.
+    let known: Vec<_> = flight
+        .issue_warnings()
+        .iter()
+        .filter_map(|warning| KNOWN_ISSUES.iter().find(|issue| issue.number == warning.issue))
+        .collect();
+    if !known.is_empty() {
+        let _ = writeln!(out);
+        for issue in known {
+            let _ = writeln!(out, "{}", super::issues::one_line(issue));
+        }
     }
     for note in flight.notes() {
         let _ = writeln!(out, "\nnote: {note}");
@@ -291,13 +313,10 @@ mod tests {
         // Its own drag with a motor in a motor tube (issue 4), and off the rail across a 5 m/s
         // wind at an angle of attack where its margin falls (issue 8); subsonic, no buttons.
         let text = execute(&args(&[])).unwrap();
-        let four = text.find("\nknown issue 4 (drag): the rocket has motors burning into the base (`motor tube`)");
-        let eight = text.find("\nknown issue 8 (stability): the rocket leaves the rail at ");
+        let four = text.find("\nknown issue 4 (drag): hpr's C_D0 leans low under power");
+        let eight = text.find("\nknown issue 8 (stability): hpr's printed static margin leans high");
         assert!(four.is_some() && eight.is_some() && four < eight, "{text}");
-        assert!(
-            text.contains("\n  https://example.invalid/hpr/blob/main/docs/src/known-issues.md#issue-8\n"),
-            "{text}"
-        );
+        assert!(text.contains("; see docs/src/known-issues.md#issue-8\n"), "{text}");
         assert_eq!(text.matches("known issue ").count(), 2, "{text}");
         let record: serde_json::Value = serde_json::from_str(&execute(&args(&["--json"])).unwrap()).unwrap();
         let warnings = record["issue_warnings"].as_array().unwrap();

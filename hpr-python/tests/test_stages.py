@@ -12,6 +12,9 @@ def booster_rocket():
     rocket.add_motor_tube(0.2, 0.029, 0.001, "kraft_phenolic", overhang_m=0.005)
     rocket.add_fins(3, root_chord_m=0.1, tip_chord_m=0.04, span_m=0.045, sweep_m=0.05,
                     thickness_m=0.003175, material="birch_plywood")
+    # Without the bay's mass ahead the sustainer alone is unstable under its own motor (its
+    # apogee came at 4.9 s, under power): a test of staging flies a stable one.
+    rocket.add_mass(0.2, position="top", offset_m=0.07, name="recovery bay")
     rocket.set_motor(hpr.Motor.from_catalog("H54", delay_s=10.0), ignition="burnout_below")
     rocket.add_parachute("main", diameter_m=0.9, trigger="motor_delay")
     rocket.add_stage("booster")

@@ -14,7 +14,7 @@ use hpr_engine::flight::{Flight, FlightOptions};
 use hpr_engine::monte_carlo::scaled_models::ScaledDrag;
 
 /// Feet in metres (international foot).
-const FOOT_M: f64 = 0.3048;
+pub const FOOT_M: f64 = 0.3048;
 /// The speed no sample-to-sample change in altitude may imply, m/s (past Mach 3): faster is an
 /// instrument's glitch, dropped.
 const GLITCH_SPEED_M_S: f64 = 1000.0;
@@ -60,29 +60,9 @@ impl FlightLog {
                 return Err(HprError::invalid(format!("a log's altitude unit must be `m` or `ft`, got `{other}`")))
             }
         };
-        let mut lines = text.lines();
-        let header: Vec<String> = lines
-            .next()
-            .unwrap_or("")
-            .split(',')
-            .map(|h| h.trim().trim_start_matches('#').trim().to_string())
-            .collect();
-        let column = |name: &str| {
-            header.iter().position(|h| h == name).ok_or_else(|| HprError::Parse {
-                file: file.into(),
-                line: 1,
-                message: format!("expected a column `{name}`, found the columns {header:?}"),
-            })
-        };
-        let (time, altitude) = (column(&columns.time)?, column(&columns.altitude)?);
         let mut samples: Vec<[f64; 2]> = Vec::new();
         let mut glitches = 0;
-        for line in lines {
-            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-            let number = |i: usize| cells.get(i).and_then(|c| c.parse::<f64>().ok()).filter(|v| v.is_finite());
-            let (Some(t), Some(h)) = (number(time), number(altitude)) else {
-                continue;
-            };
+        for [t, h] in read_column(text, file, &columns.time, &columns.altitude, 1)? {
             let h = h * scale;
             if let Some(last) = samples.last() {
                 if t <= last[0] {
@@ -114,6 +94,37 @@ impl FlightLog {
     pub fn apogee(&self) -> [f64; 2] {
         self.samples.iter().copied().fold([0.0, f64::NEG_INFINITY], |best, s| if s[1] > best[1] { s } else { best })
     }
+}
+
+/// One column of a log's CSV text against its time column, as (time, value) in file order:
+/// the `occurrence`-th column headed `column` (1 for the first; a TeleMetrum export heads both
+/// its barometric and its satellite altitude `altitude`), rows whose two cells are not finite
+/// numbers skipped. Headers are trimmed of spaces and a leading `#`; `file` names it in errors.
+pub fn read_column(text: &str, file: &str, time: &str, column: &str, occurrence: usize) -> Result<Vec<[f64; 2]>> {
+    let mut lines = text.lines();
+    let header: Vec<String> =
+        lines.next().unwrap_or("").split(',').map(|h| h.trim().trim_start_matches('#').trim().to_string()).collect();
+    let position = |name: &str, nth: usize| {
+        header.iter().enumerate().filter(|(_, h)| *h == name).nth(nth.max(1) - 1).map(|(i, _)| i).ok_or_else(|| {
+            HprError::Parse {
+                file: file.into(),
+                line: 1,
+                message: if nth > 1 {
+                    format!("expected {nth} columns `{name}`, found the columns {header:?}")
+                } else {
+                    format!("expected a column `{name}`, found the columns {header:?}")
+                },
+            }
+        })
+    };
+    let (time, value) = (position(time, 1)?, position(column, occurrence)?);
+    Ok(lines
+        .filter_map(|line| {
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            let number = |i: usize| cells.get(i).and_then(|c| c.parse::<f64>().ok()).filter(|v| v.is_finite());
+            Some([number(time)?, number(value)?])
+        })
+        .collect())
 }
 
 /// When a series of (time, height) first passes `height_m`, interpolated.
@@ -273,6 +284,19 @@ mod tests {
         assert!(missing.contains("expected a column `t`"), "{missing}");
         let unit = LogColumns { altitude_unit: "yards".into(), ..columns() };
         assert!(FlightLog::from_csv_text(text, "log.csv", &unit).is_err());
+    }
+
+    #[test]
+    fn the_second_column_of_a_name_is_read_when_asked() {
+        // As a TeleMetrum export heads its barometric and its satellite altitude.
+        let text = "#time, altitude, height, altitude\n0, 1400, 0, 1394\n1, 1500, 100, NaN\n2, 1600, 200, 1601\n";
+        assert_eq!(
+            read_column(text, "t.csv", "time", "altitude", 1).unwrap(),
+            vec![[0.0, 1400.0], [1.0, 1500.0], [2.0, 1600.0]]
+        );
+        assert_eq!(read_column(text, "t.csv", "time", "altitude", 2).unwrap(), vec![[0.0, 1394.0], [2.0, 1601.0]]);
+        let third = read_column(text, "t.csv", "time", "altitude", 3).unwrap_err().to_string();
+        assert!(third.contains("expected 3 columns `altitude`"), "{third}");
     }
 
     #[test]

@@ -7,6 +7,7 @@
 //! by `rocketpy/real_flights.py`. The thrust curves, drag curves and logs are read from
 //! RocketPy's data folder ([`spec::rocketpy_data_dir`]); without it nothing here runs.
 
+pub mod evidence;
 pub mod log;
 pub mod motor;
 pub mod report;

@@ -8,6 +8,7 @@ use serde_json::Value;
 
 use hpr_formats::flight_log::{compare_ascent, fit_drag};
 
+use super::evidence::{coast_drag, satellite_apogee_gain_m, top_vertical_speed_m_s, CoastDrag};
 use super::log::read as read_log;
 use super::rocket::build;
 use super::spec::{RocketSpec, Suite};
@@ -60,6 +61,27 @@ pub struct RocketRow {
     pub fitted_drag_scale: Option<[f64; 3]>,
     /// hpr's C_D0 breakdown against the team's curve, coasting, at Mach 0.3 and at top Mach.
     pub drag_rows: Vec<DragRow>,
+    /// The log's barometric apogee and its satellite one, m, when the log has them.
+    pub log_apogee_m: Option<f64>,
+    /// The satellite's.
+    pub satellite_apogee_m: Option<f64>,
+    /// Top vertical speeds, m/s: the log's (when it has a speed column) and hpr's own drag's.
+    pub log_top_vertical_speed_m_s: Option<f64>,
+    /// hpr own drag's.
+    pub own_top_vertical_speed_m_s: f64,
+    /// The coast's drag measured by the log's accelerometer, with hpr's and the team's there.
+    pub coast_rows: Vec<CoastRow>,
+}
+
+/// One time of the coast: the accelerometer's C_D against hpr's own and the team's.
+#[derive(Debug, Clone, Copy)]
+pub struct CoastRow {
+    /// What the log measured.
+    pub measured: CoastDrag,
+    /// hpr's coasting C_D0 at that Mach number.
+    pub own_cd: f64,
+    /// The team's.
+    pub team_cd: f64,
 }
 
 /// hpr's C_D0 and its terms at one Mach number, against the team's curve.
@@ -104,6 +126,16 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         let hpr = rocket.drag_breakdown(mach, thrusting)?;
         drag_rows.push(DragRow { mach, thrusting, team: table.cd0_at(mach, thrusting)?, hpr });
     }
+    let (environment, _) = super::flight_inputs(spec, DragChoice::Own, Setup::Hpr)?;
+    let coast_mass_kg = own.flight.column("mass_kg")?.last().copied().unwrap_or(f64::NAN);
+    let reference_area_m2 = std::f64::consts::PI * spec.radius_m.powi(2);
+    let mut coast_rows = Vec::new();
+    for measured in coast_drag(spec, &environment, coast_mass_kg, reference_area_m2)? {
+        let own_cd = rocket.drag_breakdown(measured.mach, false)?.total;
+        coast_rows.push(CoastRow { measured, own_cd, team_cd: table.cd0_at(measured.mach, false)? });
+    }
+    let own_top_vertical_speed_m_s =
+        own.flight.column("velocity_up_m_s")?.into_iter().fold(f64::NEG_INFINITY, f64::max);
     let mut margin_rocket = rocket.clone();
     margin_rocket.set_body_lift(false);
     Ok(RocketRow {
@@ -126,6 +158,11 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         own_max_mach: own.flight.max_mach(),
         fitted_drag_scale: fit.map(|f| [f.scale, f.scale_sd, f.comparison.altitude_rms_m]),
         drag_rows,
+        log_apogee_m: log.as_ref().map(|l| l.apogee()[1]),
+        satellite_apogee_m: spec.log.as_ref().map(satellite_apogee_gain_m).transpose()?.flatten(),
+        log_top_vertical_speed_m_s: spec.log.as_ref().map(top_vertical_speed_m_s).transpose()?.flatten(),
+        own_top_vertical_speed_m_s,
+        coast_rows,
     })
 }
 
@@ -160,7 +197,7 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
         out,
         "Written by `cargo run -p hpr-validation --bin real-flights` from `validation/real-flights/flights.json` (the eight rockets of RocketPy's real-flight notebooks, with their sources and assumptions: `validation/real-flights/README.md`) and RocketPy 1.13's flights of the same inputs (`validation/rocketpy/reference/real-flights.json`, recorded by `validation/rocketpy/real_flights.py`); `validation/tests/real_flights_shared_data.rs` holds it to the code. The thrust curves, the teams' drag curves and the logs are RocketPy's data files (MIT licence).\n"
     );
-    let _ = writeln!(out, "Every flight here flies the day's air (`validation/real-flights/weather/`: the ERA5 reanalysis of the launch hour where the data has it, else the pad's pressure and temperature from the log with the standard lapse rate; Valetudo, with neither, the standard atmosphere). Apogees are the centre of mass's height gained from the pad, as an altimeter zeroed on the pad reads it.\n");
+    let _ = writeln!(out, "Every flight here flies the day's air (`validation/real-flights/weather/`: the ERA5 reanalysis of the launch hour where the data has it, else the pad's pressure and temperature from the log with the standard lapse rate; Valetudo, with neither, the standard atmosphere). Apogees are the centre of mass's geometric height gained from the pad; the measured ones are barometric altimeters' (satellite heights beside them where a log has them: see below).\n");
     let _ = writeln!(out, "## Apogee against the measured one\n");
     let _ = writeln!(out, "| rocket | measured (m) | hpr, own drag (m) | error | hpr, team's drag (m) | error | RocketPy, team's drag (m) | error |");
     let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
@@ -191,6 +228,8 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
         "hpr's own drag: mean absolute error {own_mae:.1}% over {} rockets, the largest {own_max:.1}%.\n",
         rows.len()
     );
+    barometric_and_satellite(&mut out, rows);
+    boost_and_coast(&mut out, rows);
     let _ = writeln!(out, "## Against the logs\n");
     let _ = writeln!(out, "Times from ignition; the log's ignition is put where the log and the flight each first pass 10 m. The RMS is of hpr's altitude less the log's over the log's ascent. The fitted scale is `hpr_formats::flight_log::fit_drag`'s (`hpr compare DESIGN LOG --fit`): the factor on hpr's own C_D0 that makes the flight's altitude nearest the log's, with its uncertainty from the RMS's curvature (a lower bound: a log's errors are correlated in time).\n");
     let _ = writeln!(out, "| rocket | time to apogee, log (s) | hpr own (s) | hpr team (s) | top speed, hpr own (m/s) | hpr team (m/s) | RocketPy (m/s) | altitude RMS, own (m) | team (m) | own drag scale fitted to the log | RMS there (m) |");
@@ -274,6 +313,71 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
         let _ = writeln!(out, "- {a}");
     }
     out
+}
+
+/// The satellite apogees beside the barometric ones, and hpr's against them.
+fn barometric_and_satellite(out: &mut String, rows: &[RocketRow]) {
+    let _ = writeln!(out, "## Barometric and satellite heights\n");
+    let _ = writeln!(out, "A barometric altimeter turns pressure into height with the standard atmosphere's temperature (U.S. Standard Atmosphere 1976): in air warmer than standard the pressure falls more slowly with height and it reads low. hpr's apogee is geometric, as a satellite receiver's height is. Where a log also holds a satellite altitude, the two apogees and hpr's against the satellite's:\n");
+    let _ = writeln!(out, "| rocket | log, barometric (m) | satellite (m) | satellite over barometric | hpr, own drag (m) | error | hpr, team's drag (m) | error |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let (Some(baro), Some(sat)) = (r.log_apogee_m, r.satellite_apogee_m) else { continue };
+        let _ = writeln!(
+            out,
+            "| {} | {baro:.0} | {sat:.0} | {:+.1}% | {:.0} | {:+.1}% | {:.0} | {:+.1}% |",
+            r.name,
+            error_pct(sat, baro),
+            r.own_m,
+            error_pct(r.own_m, sat),
+            r.team_m,
+            error_pct(r.team_m, sat),
+        );
+    }
+    let geometric = |r: &RocketRow| r.satellite_apogee_m.unwrap_or(r.measured_m);
+    let (own, _) = mean_abs(rows.iter().map(|r| error_pct(r.own_m, geometric(r))));
+    let (team, _) = mean_abs(rows.iter().map(|r| error_pct(r.team_m, geometric(r))));
+    let n = rows.iter().filter(|r| r.satellite_apogee_m.is_some()).count();
+    let _ = writeln!(out, "\nWith the satellite apogee in place of the measured one for these {n}, the mean absolute error over the {} rockets is {own:.1}% with hpr's own drag and {team:.1}% with the teams' curves.\n", rows.len());
+}
+
+/// The top vertical speed (the boost) against the log's, and the coast's drag from the
+/// accelerometer.
+fn boost_and_coast(out: &mut String, rows: &[RocketRow]) {
+    let _ = writeln!(out, "## Boost and coast\n");
+    let _ = writeln!(out, "The top vertical speed comes at burnout: it says how well the motor and the mass are flown, before the coast says how well the drag is. Where the log has a vertical speed:\n");
+    let _ = writeln!(
+        out,
+        "| rocket | top vertical speed, log (m/s) | hpr, own drag (m/s) | difference | apogee error, own drag |"
+    );
+    let _ = writeln!(out, "|---|---|---|---|---|");
+    for r in rows {
+        let Some(log) = r.log_top_vertical_speed_m_s else { continue };
+        let _ = writeln!(
+            out,
+            "| {} | {log:.0} | {:.0} | {:+.1}% | {:+.1}% |",
+            r.name,
+            r.own_top_vertical_speed_m_s,
+            error_pct(r.own_top_vertical_speed_m_s, log),
+            error_pct(r.own_m, r.measured_m),
+        );
+    }
+    let _ = writeln!(out, "\n### The coast's drag, from the accelerometer\n");
+    let _ = writeln!(out, "On the coast an accelerometer zeroed on the pad reads the drag over the mass less its pad reading g sin θ_rail, so C_D = m (−a − g sin θ_rail) / (½ ρ v² A_ref), with the mass hpr flies after burnout, ρ from the log's static pressure and the day's temperature, and the log's speed. That speed is vertical, below the airspeed on a leaning path, so the C_D is an upper bound (and the Mach number a lower one). hpr's C_D0 and the team's are at that Mach number, coasting.\n");
+    let _ =
+        writeln!(out, "| rocket | time (s) | Mach | C_D from the accelerometer (at most) | hpr's C_D0 | team's C_D |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|");
+    for r in rows {
+        for c in &r.coast_rows {
+            let m = c.measured;
+            let _ = writeln!(
+                out,
+                "| {} | {:.0} | {:.2} | {:.3} | {:.3} | {:.3} |",
+                r.name, m.time_s, m.mach, m.measured_cd, c.own_cd, c.team_cd
+            );
+        }
+    }
+    let _ = writeln!(out);
 }
 
 /// `real-flights/README.md`: each rocket's sources and every assumption, from `flights.json`.

@@ -151,6 +151,45 @@ pub struct LogSpec {
     pub altitude_unit: String,
     /// What the log is.
     pub what: String,
+    /// Its vertical speed column, m/s, when it has one.
+    #[serde(default)]
+    pub vertical_speed_column: Option<String>,
+    /// A satellite (GNSS) altitude recorded beside the barometric one, when there is one.
+    #[serde(default)]
+    pub satellite: Option<SatelliteSpec>,
+    /// The columns the coast's drag is measured from, when the log has an accelerometer.
+    #[serde(default)]
+    pub coast: Option<CoastSpec>,
+}
+
+/// A satellite altitude above sea level against time.
+#[derive(Debug, Clone, Deserialize)]
+pub struct SatelliteSpec {
+    /// The file under RocketPy's data folder.
+    pub file: String,
+    /// The time column's header, s.
+    pub time_column: String,
+    /// The altitude column's header.
+    pub altitude_column: String,
+    /// Which column of that header (1 for the first).
+    pub occurrence: usize,
+    /// `m` or `ft`.
+    pub altitude_unit: String,
+    /// What it is.
+    pub what: String,
+}
+
+/// A log's accelerometer, speed and static pressure, read on the coast.
+#[derive(Debug, Clone, Deserialize)]
+pub struct CoastSpec {
+    /// Acceleration along the rocket's axis less the accelerometer's reading on the pad, m/s².
+    pub acceleration_column: String,
+    /// The speed column, m/s.
+    pub speed_column: String,
+    /// Static pressure, Pa.
+    pub pressure_column: String,
+    /// What the columns are.
+    pub what: String,
 }
 
 /// One rocket.

@@ -35,6 +35,8 @@ enum Command {
     Solve(Box<commands::solve::SolveArgs>),
     /// List the known errors of hpr's drag and stability, a line each, or explain one.
     Issues(commands::issues::IssuesArgs),
+    /// Draw a design to scale from the side, with its CG and CP at launch, as SVG.
+    Draw(commands::draw::DrawArgs),
 }
 
 fn main() -> ExitCode {
@@ -50,6 +52,7 @@ fn main() -> ExitCode {
         Command::Solve(args) => commands::solve::run(args),
         Command::Compare(args) => commands::compare::run(args),
         Command::Issues(args) => commands::issues::run(args),
+        Command::Draw(args) => commands::draw::run(args),
     };
     match result {
         Ok(output) => {

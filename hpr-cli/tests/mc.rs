@@ -56,7 +56,7 @@ fn bad_flags_are_refused_with_what_was_given() {
     let output = hpr(&["mc", "--runs", "0"]);
     assert!(String::from_utf8_lossy(&output.stderr).contains("a run takes 1 to 100000 flights, got 0"));
     let output = hpr(&["mc", "--runs", "2", "--export", "run.txt"]);
-    assert!(String::from_utf8_lossy(&output.stderr).contains("--export writes a .csv file, got run.txt"));
+    assert!(String::from_utf8_lossy(&output.stderr).contains("--export writes a .csv or .parquet file, got run.txt"));
 }
 
 #[test]

@@ -9,11 +9,18 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
+use std::path::PathBuf;
+
+use hpr_formats::geodetic_track::flight_track;
+use hpr_formats::{geojson, kml};
+use hpr_pictures::flight_plots::{plot_flight, FlightPlot};
+
 use crate::arrays::read_only_array;
 use crate::callables::{Failure, PyDrag};
 use crate::drag_table::PyDragTable;
 use crate::environment::PyEnvironment;
 use crate::errors::{hpr_error, IntoPyResult};
+use crate::exports::{data_frame, text_to, write_text};
 use crate::json_value::serialized_to_python;
 use crate::pickling::reduce_to;
 use crate::rocket::PyRocket;
@@ -242,6 +249,65 @@ impl PyFlight {
     /// recording, with the hpr version that flew it.
     fn to_json(&self) -> PyResult<String> {
         self.inner.to_json().py()
+    }
+
+    /// One of the flight's plots as SVG text, also written to ``path`` when given:
+    /// ``"altitude_speed"`` (height and speed against time), ``"trajectory"`` (plan and two
+    /// elevations), ``"stability"`` (static margin, angle of attack and Mach number against
+    /// time) or ``"drag"`` (the axial drag coefficient against Mach number, launch to apogee);
+    /// the events are marked on the plots against time.
+    ///
+    /// Args:
+    ///     kind: which plot (``"altitude_speed"`` by default).
+    ///     path: a file to write the SVG to.
+    #[pyo3(signature = (kind="altitude_speed", path=None))]
+    fn plot(&self, kind: &str, path: Option<PathBuf>) -> PyResult<String> {
+        let kind: FlightPlot = kind.parse().py()?;
+        text_to(path, plot_flight(&self.inner, kind).py()?)
+    }
+
+    /// Writes the flight's path (longitude, latitude, altitude above sea level) and its events
+    /// as KML, for Google Earth.
+    ///
+    /// Args:
+    ///     path: the ``.kml`` file to write.
+    ///     name: the document's name (``"hpr flight"`` by default).
+    #[pyo3(signature = (path, name=None))]
+    fn to_kml(&self, path: PathBuf, name: Option<&str>) -> PyResult<()> {
+        write_text(path, &kml::flight_kml(&self.inner, name.unwrap_or("hpr flight")))
+    }
+
+    /// Writes the flight's path as a GeoJSON LineString and its events as Points.
+    ///
+    /// Args:
+    ///     path: the ``.geojson`` file to write.
+    #[pyo3(signature = (path))]
+    fn to_geojson(&self, path: PathBuf) -> PyResult<()> {
+        write_text(path, &geojson::flight_geojson(&self.inner).py()?)
+    }
+
+    /// The path on the WGS 84 ellipsoid, a point a recorded row: a dictionary of read-only
+    /// arrays ``latitude_deg``, ``longitude_deg`` and ``altitude_m`` (above sea level, m), the
+    /// points ``to_kml`` and ``to_geojson`` write.
+    fn geodetic_track<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let track = flight_track(&self.inner);
+        let dict = PyDict::new(py);
+        dict.set_item("latitude_deg", read_only_array(py, track.iter().map(|p| p.latitude_deg).collect())?)?;
+        dict.set_item("longitude_deg", read_only_array(py, track.iter().map(|p| p.longitude_deg).collect())?)?;
+        dict.set_item("altitude_m", read_only_array(py, track.iter().map(|p| p.altitude_m).collect())?)?;
+        Ok(dict)
+    }
+
+    /// The recording as a pandas DataFrame, a column each (named with its unit, as
+    /// ``columns``); needs pandas.
+    fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let recording = self.inner.recording();
+        let columns = COLUMNS
+            .iter()
+            .enumerate()
+            .map(|(i, c)| Ok((c.name.to_owned(), read_only_array(py, recording.column_values(i))?.into_any())))
+            .collect::<PyResult<Vec<_>>>()?;
+        data_frame(py, columns)
     }
 
     /// A flight read back from ``to_json()``'s text, every number as it was (a value that is

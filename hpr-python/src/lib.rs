@@ -10,6 +10,7 @@ mod callables;
 mod drag_table;
 mod environment;
 mod errors;
+mod exports;
 mod flight;
 mod json_value;
 mod materials;

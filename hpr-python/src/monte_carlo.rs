@@ -6,11 +6,18 @@ use numpy::PyArray1;
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 
+use std::path::PathBuf;
+
+use hpr_api::Site;
+use hpr_formats::{geojson, kml};
+use hpr_pictures::monte_carlo_plots::{plot_monte_carlo, MonteCarloPlot};
+
 use crate::arrays::read_only_array;
 use crate::callables::Failure;
 use crate::drag_table::PyDragTable;
 use crate::environment::PyEnvironment;
 use crate::errors::IntoPyResult;
+use crate::exports::{data_frame, text_to, write_text};
 use crate::flight::drag_override;
 use crate::json_value::serialized_to_python;
 use crate::rocket::PyRocket;
@@ -55,6 +62,8 @@ use crate::rocket::PyRocket;
 #[derive(Debug)]
 pub struct PyMonteCarlo {
     inner: MonteCarlo,
+    /// The launch site, where the maps put the landings.
+    site: Site,
 }
 
 #[pymethods]
@@ -123,7 +132,7 @@ impl PyMonteCarlo {
         if let Some(error) = Failure::take_first(failures) {
             return Err(error);
         }
-        Ok(Self { inner: result.py()? })
+        Ok(Self { inner: result.py()?, site: environment.inner().site() })
     }
 
     /// How many flights the run has.
@@ -224,7 +233,51 @@ impl PyMonteCarlo {
     /// bit for bit as flown on one machine. Raises ``HprError`` for a slice of another run or
     /// a flight missing or twice.
     fn join(&self, slices: Vec<String>) -> PyResult<Self> {
-        Ok(Self { inner: self.inner.join_flights_json(&slices).py()? })
+        Ok(Self { inner: self.inner.join_flights_json(&slices).py()?, site: self.site })
+    }
+
+    /// One of the run's pictures as SVG text, also written to ``path`` when given:
+    /// ``"landing"`` (the landings with their 1, 2 and 3 sigma ellipses, a scale bar and a
+    /// north arrow) or ``"apogee"`` (the apogee's histogram).
+    ///
+    /// Args:
+    ///     kind: which picture (``"landing"`` by default).
+    ///     path: a file to write the SVG to.
+    #[pyo3(signature = (kind="landing", path=None))]
+    fn plot(&self, kind: &str, path: Option<PathBuf>) -> PyResult<String> {
+        let kind: MonteCarloPlot = kind.parse().py()?;
+        text_to(path, plot_monte_carlo(&self.inner, kind).py()?)
+    }
+
+    /// Writes the landings and their 1, 2 and 3 sigma ellipses as KML, for Google Earth.
+    ///
+    /// Args:
+    ///     path: the ``.kml`` file to write.
+    ///     name: the document's name (``"hpr Monte Carlo"`` by default).
+    #[pyo3(signature = (path, name=None))]
+    fn to_kml(&self, path: PathBuf, name: Option<&str>) -> PyResult<()> {
+        write_text(path, &kml::monte_carlo_kml(&self.inner, &self.site, name.unwrap_or("hpr Monte Carlo")))
+    }
+
+    /// Writes the landings as GeoJSON Points and their 1, 2 and 3 sigma ellipses as Polygons.
+    ///
+    /// Args:
+    ///     path: the ``.geojson`` file to write.
+    #[pyo3(signature = (path))]
+    fn to_geojson(&self, path: PathBuf) -> PyResult<()> {
+        write_text(path, &geojson::monte_carlo_geojson(&self.inner, &self.site).py()?)
+    }
+
+    /// The run as a pandas DataFrame, a column each, in the order of ``columns``; needs pandas.
+    fn to_pandas<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        let run = slf.get();
+        let columns = run
+            .inner
+            .columns()
+            .into_iter()
+            .map(|name| Ok((name.clone(), Self::__getitem__(run, slf.py(), &name)?)))
+            .collect::<PyResult<Vec<_>>>()?;
+        data_frame(slf.py(), columns)
     }
 
     /// The run as the CSV text ``hpr mc --export`` writes.

@@ -2,6 +2,8 @@
 
 use std::path::PathBuf;
 
+use hpr_pictures::rocket_drawing::draw_rocket;
+
 use std::sync::Arc;
 
 use hpr_api::{Drag, HprError};
@@ -18,6 +20,7 @@ use pyo3::types::{PyDict, PyTuple};
 use serde::{Deserialize, Serialize};
 
 use crate::errors::IntoPyResult;
+use crate::exports::text_to;
 use crate::motor::PyMotor;
 use crate::pickling::{read_state, reduce_to, state_json};
 
@@ -594,6 +597,23 @@ impl PyRocket {
     #[getter]
     fn notes(&self) -> Vec<String> {
         self.inner.notes().to_vec()
+    }
+
+    /// The rocket drawn to scale from the side as SVG text (also written to ``path`` when
+    /// given): the body's outline, each fin at its roll angle, inner tubes, motors, rings and
+    /// masses dashed inside, lugs and buttons, the centre of gravity and centre of pressure at
+    /// launch (Mach 0.3), and a caption with its length, diameter and static margin.
+    ///
+    /// Args:
+    ///     path: a file to write the SVG to.
+    #[pyo3(signature = (path=None))]
+    fn draw(&self, path: Option<PathBuf>) -> PyResult<String> {
+        text_to(path, draw_rocket(&self.inner).py()?.svg)
+    }
+
+    /// The drawing, for Jupyter.
+    fn _repr_svg_(&self) -> PyResult<String> {
+        Ok(draw_rocket(&self.inner).py()?.svg)
     }
 
     /// Pickles (and `copy.deepcopy`) through the design's JSON, so the rocket rebuilt flies

@@ -13,6 +13,8 @@ use hpr_engine::monte_carlo::{
     Dispersion, Ellipse, MonteCarlo, MonteCarloOptions, RunFigures, Sensitivity, Spread, StreamedRun,
 };
 
+use super::parquet_export::{write_parquet, Values};
+use super::pictures::RunPictureArgs;
 use super::setup::SetupArgs;
 
 /// `hpr mc`'s arguments.
@@ -60,9 +62,12 @@ pub struct McArgs {
     /// Of each parachute's lag after its trigger, s.
     #[arg(long = "deployment-lag-sd", default_value_t = 0.0, allow_negative_numbers = true)]
     pub deployment_lag_sd: f64,
-    /// Write every flight, its drawn inputs and outcomes, to FILE.csv.
+    /// Write every flight, its drawn inputs and outcomes, to FILE.csv or FILE.parquet.
     #[arg(long, value_name = "FILE.csv")]
     pub export: Option<PathBuf>,
+    /// Pictures and maps of the run.
+    #[command(flatten)]
+    pub pictures: RunPictureArgs,
     /// Print the run's summaries as JSON.
     #[arg(long)]
     pub json: bool,
@@ -93,10 +98,11 @@ impl McArgs {
 /// Runs `hpr mc` and returns what it prints.
 pub fn run(args: &McArgs) -> Result<String> {
     if let Some(path) = &args.export {
-        if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv")) {
-            return Err(HprError::invalid(format!("--export writes a .csv file, got {}", path.display())));
+        if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv") || e.eq_ignore_ascii_case("parquet")) {
+            return Err(HprError::invalid(format!("--export writes a .csv or .parquet file, got {}", path.display())));
         }
     }
+    args.pictures.check()?;
     let setup = args.setup.setup()?;
     let options = MonteCarloOptions {
         runs: args.runs,
@@ -114,8 +120,10 @@ pub fn run(args: &McArgs) -> Result<String> {
         }
     };
     // With an export, the flights go to the file as they fly and only the summaries stay.
+    // Pictures, maps and Parquet need every flight: the run keeps them and writes the file after.
+    let keep_flights = args.pictures.wanted() || args.export.as_ref().is_some_and(|p| is_parquet(p));
     let streamed = match &args.export {
-        Some(path) => {
+        Some(path) if !keep_flights => {
             // A bad deviation is refused before the file is made.
             options.dispersion.validate()?;
             let file = std::fs::File::create(path).map_err(|error| HprError::io(path, &error))?;
@@ -129,7 +137,7 @@ pub fn run(args: &McArgs) -> Result<String> {
                 &progress,
             )?
         }
-        None => {
+        _ => {
             let run = MonteCarlo::run_with_progress(
                 &setup.rocket,
                 &setup.environment,
@@ -137,6 +145,13 @@ pub fn run(args: &McArgs) -> Result<String> {
                 &options,
                 &progress,
             )?;
+            if let Some(path) = &args.export {
+                if is_parquet(path) {
+                    write_parquet(path, &run_columns(&run))?;
+                } else {
+                    std::fs::write(path, run.to_csv()).map_err(|error| HprError::io(path, &error))?;
+                }
+            }
             StreamedRun { figures: run.figures(), run }
         }
     };
@@ -145,6 +160,7 @@ pub fn run(args: &McArgs) -> Result<String> {
     }
     let elapsed_s = started.elapsed().as_secs_f64();
     let (run, figures) = (&streamed.run, &streamed.figures);
+    let pictures = args.pictures.write(run, &setup.environment.site(), setup.rocket.name())?;
     if args.json {
         let mut json = serde_json::json!({
             "hpr_version": run.hpr_version,
@@ -171,10 +187,32 @@ pub fn run(args: &McArgs) -> Result<String> {
     if args.sensitivity {
         text.push_str(&sensitivity_text(&figures.sensitivity()));
     }
+    for path in &pictures {
+        let _ = writeln!(text, "wrote {}", path.display());
+    }
     for note in &setup.notes {
         let _ = writeln!(text, "note: {note}");
     }
     Ok(text)
+}
+
+/// Whether `path` names a Parquet file.
+fn is_parquet(path: &std::path::Path) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("parquet"))
+}
+
+/// The run's columns, as its CSV names them, for a Parquet file.
+fn run_columns(run: &MonteCarlo) -> Vec<(String, Values)> {
+    run.columns()
+        .into_iter()
+        .map(|name| {
+            let values = match run.column(&name) {
+                Some(numbers) => Values::Numbers(numbers),
+                None => Values::Texts(run.text_column(&name).unwrap_or_default()),
+            };
+            (name, values)
+        })
+        .collect()
 }
 
 fn summary_text(

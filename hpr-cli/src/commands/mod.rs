@@ -2,12 +2,15 @@
 
 pub mod compare;
 pub mod convert;
+pub mod draw;
 pub mod issues;
 pub mod mc;
 pub mod model_flag;
 pub mod models;
 pub mod motor_table;
 pub mod motors;
+pub mod parquet_export;
+pub mod pictures;
 pub mod setup;
 pub mod sim;
 pub mod solve;

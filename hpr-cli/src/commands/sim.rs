@@ -17,6 +17,8 @@ use hpr_engine::flight::{EventKind, Flight, FlightOptions, COLUMNS};
 use hpr_engine::known_issues::KNOWN_ISSUES;
 use hpr_engine::rocket::Rocket;
 
+use super::parquet_export::{write_parquet, Values};
+use super::pictures::FlightPictureArgs;
 use super::setup::{Setup, SetupArgs};
 
 /// `hpr sim`'s arguments.
@@ -31,9 +33,12 @@ pub struct SimArgs {
     /// Print the whole record (summary, events, flags, recording) as JSON.
     #[arg(long)]
     pub json: bool,
-    /// Write the recording to FILE.csv or the whole record to FILE.json.
+    /// Write the recording to FILE.csv or FILE.parquet, or the whole record to FILE.json.
     #[arg(long, value_name = "FILE")]
     pub export: Option<std::path::PathBuf>,
+    /// Plots and maps of the flight.
+    #[command(flatten)]
+    pub pictures: FlightPictureArgs,
     /// Fly it N times and print the time one flight takes (median and mean), nothing else.
     #[arg(long, value_name = "N")]
     pub repeat: Option<usize>,
@@ -41,6 +46,7 @@ pub struct SimArgs {
 
 /// Runs `hpr sim` and returns what it prints.
 pub fn run(args: &SimArgs) -> Result<String> {
+    args.pictures.check()?;
     let Setup { rocket, environment, rail_length_m, mut options, notes } = args.setup.setup()?;
     options.interval_s = args.interval;
     if let Some(runs) = args.repeat {
@@ -51,6 +57,7 @@ pub fn run(args: &SimArgs) -> Result<String> {
     if let Some(path) = &args.export {
         export(&flight, path)?;
     }
+    let pictures = args.pictures.write(&flight, rocket.name())?;
     if args.json {
         out.push_str(&flight.to_json()?);
         out.push('\n');
@@ -61,6 +68,9 @@ pub fn run(args: &SimArgs) -> Result<String> {
         }
         if let Some(path) = &args.export {
             let _ = writeln!(out, "\nwrote {}", path.display());
+        }
+        for path in &pictures {
+            let _ = writeln!(out, "wrote {}", path.display());
         }
     }
     Ok(out)
@@ -113,14 +123,21 @@ pub fn recording_csv(flight: &Flight) -> String {
     text
 }
 
+/// The recording's columns, as the CSV names them, for a Parquet file.
+fn recording_columns(flight: &Flight) -> Vec<(String, Values)> {
+    let recording = flight.recording();
+    COLUMNS.iter().enumerate().map(|(i, c)| (c.name.to_owned(), Values::Numbers(recording.column_values(i)))).collect()
+}
+
 fn export(flight: &Flight, path: &Path) -> Result<()> {
     let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_lowercase();
     let text = match extension.as_str() {
         "csv" => recording_csv(flight),
         "json" => flight.to_json()?,
+        "parquet" => return write_parquet(path, &recording_columns(flight)),
         other => {
             return Err(HprError::invalid(format!(
-                "--export writes a .csv recording or a .json record, got a `.{other}` file name: {}",
+                "--export writes a .csv or .parquet recording or a .json record, got a `.{other}` file name: {}",
                 path.display()
             )))
         }
@@ -303,7 +320,9 @@ mod tests {
         );
         let error = execute(&args(&["--export", "out.txt"])).unwrap_err();
         assert!(
-            error.to_string().starts_with("--export writes a .csv recording or a .json record, got a `.txt` file name"),
+            error
+                .to_string()
+                .starts_with("--export writes a .csv or .parquet recording or a .json record, got a `.txt` file name"),
             "{error}"
         );
     }

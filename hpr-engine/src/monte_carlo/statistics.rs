@@ -4,6 +4,8 @@
 
 use serde::Serialize;
 
+use super::run::MonteCarlo;
+
 /// Mean, sample standard deviation and the 5, 50 and 95% points of one outcome.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Spread {
@@ -76,6 +78,67 @@ pub struct Ellipse {
     pub major_axis_bearing_deg: f64,
 }
 
+impl Ellipse {
+    /// Its outline as `points` steps round it, east and north of the pad, m, from the major
+    /// axis's forward end (along its bearing) clockwise, the first point repeated last.
+    pub fn outline_m(&self, points: usize) -> Vec<(f64, f64)> {
+        let bearing = self.major_axis_bearing_deg.to_radians();
+        // The major axis's unit vector (east, north), and the minor one's, 90° clockwise of it.
+        let (major, minor) = ((bearing.sin(), bearing.cos()), (bearing.cos(), -bearing.sin()));
+        (0..=points)
+            .map(|i| {
+                let angle = 2.0 * std::f64::consts::PI * i as f64 / points.max(1) as f64;
+                let (a, b) = (self.semi_major_m * angle.cos(), self.semi_minor_m * angle.sin());
+                (self.center_east_m + a * major.0 + b * minor.0, self.center_north_m + a * major.1 + b * minor.1)
+            })
+            .collect()
+    }
+}
+
+/// One body's landings in a run: its name, the points east and north of the pad (m), and its
+/// 1, 2 and 3 sigma ellipses.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyLandings {
+    /// The body's name (`rocket` for a run whose rockets don't come apart).
+    pub body: String,
+    /// Each landing east of the pad, m.
+    pub east_m: Vec<f64>,
+    /// Each landing north of the pad, m.
+    pub north_m: Vec<f64>,
+    /// Its [`sigma_ellipses`], with three landings or more.
+    pub sigma_ellipses: Option<[Ellipse; 3]>,
+}
+
+/// A run's landings body by body (its `landing_body` column: every landing is the rocket's
+/// until stages drop away), the failed flights, which have none, left out.
+pub fn landings_by_body(run: &MonteCarlo) -> Vec<BodyLandings> {
+    let column = |name: &str| run.column(name).unwrap_or_default();
+    let (east, north, body) = (column("landing_east_m"), column("landing_north_m"), column("landing_body"));
+    let mut bodies: Vec<(Option<u64>, Vec<f64>, Vec<f64>)> = Vec::new();
+    for (i, (&e, &n)) in east.iter().zip(&north).enumerate() {
+        if !(e.is_finite() && n.is_finite()) {
+            continue;
+        }
+        let key = body.get(i).filter(|b| b.is_finite()).map(|b| b.to_bits());
+        match bodies.iter_mut().find(|(k, _, _)| *k == key) {
+            Some((_, es, ns)) => {
+                es.push(e);
+                ns.push(n);
+            }
+            None => bodies.push((key, vec![e], vec![n])),
+        }
+    }
+    bodies
+        .into_iter()
+        .map(|(key, east_m, north_m)| BodyLandings {
+            body: key.map_or_else(|| "rocket".to_owned(), |bits| format!("body {}", f64::from_bits(bits))),
+            sigma_ellipses: sigma_ellipses(&east_m, &north_m),
+            east_m,
+            north_m,
+        })
+        .collect()
+}
+
 /// The landing ellipses of a run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LandingEllipses {
@@ -98,6 +161,42 @@ impl LandingEllipses {
     /// degrees of freedom has the closed form F = (m/2)((1 − p)^(−2/m) − 1), m = n − 2
     /// (Chew 1966, J. Amer. Statist. Assoc. 61(315):605-617).
     pub fn of(east_m: &[f64], north_m: &[f64]) -> Option<Self> {
+        let scatter = Scatter::of(east_m, north_m)?;
+        let count = scatter.count as f64;
+        let ellipse = |probability: f64, k_squared: f64| scatter.ellipse(probability, k_squared);
+        let chi2 = |p: f64| -2.0 * (1.0 - p).ln();
+        let m = count - 2.0;
+        let f_quantile = 0.5 * m * ((1.0 - 0.95_f64).powf(-2.0 / m) - 1.0);
+        let prediction_k2 = 2.0 * (count - 1.0) * (count + 1.0) / (count * (count - 2.0)) * f_quantile;
+        Some(Self {
+            confidence_50: ellipse(0.5, chi2(0.5)),
+            confidence_95: ellipse(0.95, chi2(0.95)),
+            prediction_95: ellipse(0.95, prediction_k2),
+        })
+    }
+}
+
+/// The 1, 2 and 3 standard-deviation ellipses of the landings whose east and north are both
+/// finite (Mahalanobis radius k = 1, 2, 3 of their covariance; a bivariate normal puts
+/// 1 − exp(−k²/2) of its landings inside each: 39.3%, 86.5% and 98.9%); `None` below three.
+pub fn sigma_ellipses(east_m: &[f64], north_m: &[f64]) -> Option<[Ellipse; 3]> {
+    let scatter = Scatter::of(east_m, north_m)?;
+    Some([1.0, 2.0, 3.0].map(|k: f64| scatter.ellipse(1.0 - (-0.5 * k * k).exp(), k * k)))
+}
+
+/// Landing points' mean and the axes of their covariance.
+struct Scatter {
+    count: usize,
+    mean_east_m: f64,
+    mean_north_m: f64,
+    major_variance_m2: f64,
+    minor_variance_m2: f64,
+    bearing_deg: f64,
+}
+
+impl Scatter {
+    /// The scatter of the points whose east and north are both finite; `None` below three.
+    fn of(east_m: &[f64], north_m: &[f64]) -> Option<Self> {
         let points: Vec<(f64, f64)> =
             east_m.iter().zip(north_m).map(|(&e, &n)| (e, n)).filter(|(e, n)| e.is_finite() && n.is_finite()).collect();
         let n = points.len();
@@ -117,28 +216,28 @@ impl LandingEllipses {
         // Eigenvalues of the symmetric 2×2 covariance, and the major axis's angle.
         let half_trace = 0.5 * (cee + cnn);
         let root = (0.25 * (cee - cnn).powi(2) + cen * cen).sqrt();
-        let major_variance = half_trace + root;
-        let minor_variance = (half_trace - root).max(0.0);
         // Angle of the major axis from east, counter-clockwise; turned into a bearing from north.
         let angle_from_east = 0.5 * (2.0 * cen).atan2(cee - cnn);
-        let bearing_deg = (90.0 - angle_from_east.to_degrees()).rem_euclid(180.0);
-        let ellipse = |probability: f64, k_squared: f64| Ellipse {
-            probability,
-            center_east_m: mean_e,
-            center_north_m: mean_n,
-            semi_major_m: (k_squared * major_variance).sqrt(),
-            semi_minor_m: (k_squared * minor_variance).sqrt(),
-            major_axis_bearing_deg: bearing_deg,
-        };
-        let chi2 = |p: f64| -2.0 * (1.0 - p).ln();
-        let m = count - 2.0;
-        let f_quantile = 0.5 * m * ((1.0 - 0.95_f64).powf(-2.0 / m) - 1.0);
-        let prediction_k2 = 2.0 * (count - 1.0) * (count + 1.0) / (count * (count - 2.0)) * f_quantile;
         Some(Self {
-            confidence_50: ellipse(0.5, chi2(0.5)),
-            confidence_95: ellipse(0.95, chi2(0.95)),
-            prediction_95: ellipse(0.95, prediction_k2),
+            count: n,
+            mean_east_m: mean_e,
+            mean_north_m: mean_n,
+            major_variance_m2: half_trace + root,
+            minor_variance_m2: (half_trace - root).max(0.0),
+            bearing_deg: (90.0 - angle_from_east.to_degrees()).rem_euclid(180.0),
         })
+    }
+
+    /// The ellipse of Mahalanobis radius √`k_squared`, said to hold `probability`.
+    fn ellipse(&self, probability: f64, k_squared: f64) -> Ellipse {
+        Ellipse {
+            probability,
+            center_east_m: self.mean_east_m,
+            center_north_m: self.mean_north_m,
+            semi_major_m: (k_squared * self.major_variance_m2).sqrt(),
+            semi_minor_m: (k_squared * self.minor_variance_m2).sqrt(),
+            major_axis_bearing_deg: self.bearing_deg,
+        }
     }
 }
 
@@ -194,6 +293,28 @@ mod tests {
             assert!((measured - share).abs() < 0.025, "{share}: {measured}");
         }
         assert!(ellipses.prediction_95.semi_major_m > e95.semi_major_m);
+    }
+
+    #[test]
+    fn an_outline_reaches_its_axes_ends_and_the_sigma_ellipses_grow_by_one_sigma() {
+        let ellipse = Ellipse {
+            probability: 0.39,
+            center_east_m: 100.0,
+            center_north_m: -50.0,
+            semi_major_m: 30.0,
+            semi_minor_m: 10.0,
+            major_axis_bearing_deg: 90.0,
+        };
+        let outline = ellipse.outline_m(4);
+        // Bearing 90°: the major axis runs east; the first point is its east end, then south.
+        assert!((outline[0].0 - 130.0).abs() < 1e-9 && (outline[0].1 + 50.0).abs() < 1e-9);
+        assert!((outline[1].0 - 100.0).abs() < 1e-9 && (outline[1].1 + 60.0).abs() < 1e-9);
+        assert_eq!(outline.len(), 5);
+        let (east, north) = ([0.0, 2.0, 0.0, 2.0], [0.0, 0.0, 1.0, 1.0]);
+        let [one, two, three] = sigma_ellipses(&east, &north).unwrap();
+        assert!((two.semi_major_m - 2.0 * one.semi_major_m).abs() < 1e-12);
+        assert!((three.semi_minor_m - 3.0 * one.semi_minor_m).abs() < 1e-12);
+        assert!((one.probability - 0.393_469).abs() < 1e-6 && (three.probability - 0.988_891).abs() < 1e-6);
     }
 
     fn inside_ellipse(ellipse: &Ellipse, east: f64, north: f64) -> bool {

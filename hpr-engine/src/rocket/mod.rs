@@ -28,6 +28,7 @@ mod design;
 mod dispersed;
 mod json;
 mod layout;
+mod outline;
 pub mod shape;
 mod stability;
 pub mod stages;
@@ -50,6 +51,7 @@ pub use component::{
 };
 pub use design::{Design, MountedMotor, RocketOverrides};
 pub use dispersed::DispersedParts;
+pub use outline::PlacedMotor;
 pub use shape::{normalise_choice, NoseShape, Profile};
 pub use stability::Margin;
 pub use stages::{Ignition, IgnitionEvent, Separation, SeparationEvent, Stage};

@@ -1,0 +1,146 @@
+//! `hpr draw`, `hpr sim --plot/--kml/--geojson/--export FILE.parquet` and `hpr mc --plot/--kml/
+//! --geojson/--export FILE.parquet` on the bundled rocket and on every OpenRocket example that
+//! flies.
+#![allow(clippy::unwrap_used)] // tests may unwrap
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn hpr(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hpr")).args(args).output().expect("the hpr binary runs")
+}
+
+fn folder(name: &str) -> PathBuf {
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&path);
+    std::fs::create_dir_all(&path).unwrap();
+    path
+}
+
+fn text(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// A Parquet file begins and ends with its magic number.
+fn is_parquet(path: &Path) -> bool {
+    let bytes = std::fs::read(path).unwrap();
+    bytes.len() > 8 && bytes.starts_with(b"PAR1") && bytes.ends_with(b"PAR1")
+}
+
+/// Every output of `hpr sim` for `design` (the bundled rocket when None) into `dir`.
+fn sim_everything(design: Option<&Path>, dir: &Path) -> Output {
+    let (plots, kml, geojson, parquet) =
+        (dir.join("plots"), dir.join("flight.kml"), dir.join("flight.geojson"), dir.join("flight.parquet"));
+    let mut args: Vec<String> = vec!["sim".into()];
+    args.extend(design.map(|d| d.display().to_string()));
+    for (flag, path) in [("--plot", &plots), ("--kml", &kml), ("--geojson", &geojson), ("--export", &parquet)] {
+        args.push(flag.into());
+        args.push(path.display().to_string());
+    }
+    hpr(&args.iter().map(String::as_str).collect::<Vec<_>>())
+}
+
+fn check_sim_outputs(dir: &Path) {
+    for kind in ["altitude_speed", "trajectory", "stability", "drag"] {
+        let svg = text(&dir.join("plots").join(format!("{kind}.svg")));
+        assert!(svg.starts_with("<svg") && svg.contains("<polyline"), "{kind}");
+    }
+    let kml = text(&dir.join("flight.kml"));
+    assert!(kml.contains("<LineString>") && kml.contains("<name>apogee</name>"));
+    let geojson: serde_json::Value = serde_json::from_str(&text(&dir.join("flight.geojson"))).unwrap();
+    assert_eq!(geojson["features"][0]["geometry"]["type"], "LineString");
+    assert!(is_parquet(&dir.join("flight.parquet")));
+}
+
+#[test]
+fn draw_writes_the_bundled_rocket_with_its_cg_and_cp() {
+    let dir = folder("draw");
+    let out = dir.join("rocket.svg");
+    let output = hpr(&["draw", "-o", out.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert_eq!(String::from_utf8_lossy(&output.stdout), format!("wrote {}\n", out.display()));
+    let svg = text(&out);
+    assert!(svg.contains("class=\"cg\"") && svg.contains("class=\"cp\"") && svg.contains("class=\"nose\""));
+}
+
+#[test]
+fn sim_writes_its_plots_maps_and_parquet_for_the_bundled_rocket() {
+    let dir = folder("sim");
+    let output = sim_everything(None, &dir);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let printed = String::from_utf8_lossy(&output.stdout);
+    assert!(printed.contains("altitude_speed.svg") && printed.contains("flight.kml"), "{printed}");
+    check_sim_outputs(&dir);
+}
+
+#[test]
+fn a_map_file_of_the_wrong_kind_is_refused_before_the_flight() {
+    let output = hpr(&["sim", "--kml", "flight.txt"]);
+    assert!(!output.status.success());
+    assert_eq!(String::from_utf8_lossy(&output.stderr), "error: --kml writes a .kml file, got flight.txt\n");
+}
+
+#[test]
+fn mc_writes_its_pictures_maps_and_parquet() {
+    let dir = folder("mc");
+    let (plots, kml, geojson, parquet) =
+        (dir.join("plots"), dir.join("run.kml"), dir.join("run.geojson"), dir.join("run.parquet"));
+    let output = hpr(&[
+        "mc",
+        "--runs",
+        "20",
+        "--wind-sd",
+        "0.2",
+        "--wind-from-sd",
+        "15",
+        "--plot",
+        plots.to_str().unwrap(),
+        "--kml",
+        kml.to_str().unwrap(),
+        "--geojson",
+        geojson.to_str().unwrap(),
+        "--export",
+        parquet.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    for kind in ["landing", "apogee"] {
+        assert!(text(&plots.join(format!("{kind}.svg"))).starts_with("<svg"));
+    }
+    let kml = text(&kml);
+    assert_eq!(kml.matches("<Point>").count(), 20);
+    assert_eq!(kml.matches("<Polygon>").count(), 3);
+    let geojson: serde_json::Value = serde_json::from_str(&text(&geojson)).unwrap();
+    assert_eq!(geojson["features"].as_array().unwrap().len(), 23);
+    assert!(is_parquet(&parquet));
+}
+
+#[test]
+fn every_openrocket_example_that_flies_is_drawn_plotted_and_mapped_shared_data() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/openrocket/examples");
+    if !examples.is_dir() {
+        println!("skipped: {} is not there (the team's shared data)", examples.display());
+        return;
+    }
+    let files = hpr_formats::ork::ork_files_under(&examples);
+    let mut flown = 0;
+    for file in &files {
+        let name = file.file_stem().unwrap().to_string_lossy().replace(' ', "_");
+        let dir = folder(&format!("ork-{name}"));
+        let plain = hpr(&["sim", file.to_str().unwrap()]);
+        if !plain.status.success() {
+            // It doesn't fly (the reason is the conformance report's); the pictures must not change that.
+            assert!(!sim_everything(Some(file), &dir).status.success(), "{}", file.display());
+            continue;
+        }
+        let drawn = hpr(&["draw", file.to_str().unwrap(), "-o", dir.join("rocket.svg").to_str().unwrap()]);
+        assert!(drawn.status.success(), "{}: {}", file.display(), String::from_utf8_lossy(&drawn.stderr));
+        let output = sim_everything(Some(file), &dir);
+        assert!(output.status.success(), "{}: {}", file.display(), String::from_utf8_lossy(&output.stderr));
+        check_sim_outputs(&dir);
+        let mc = hpr(&["mc", file.to_str().unwrap(), "--runs", "5", "--plot", dir.join("mc").to_str().unwrap()]);
+        assert!(mc.status.success(), "{}: {}", file.display(), String::from_utf8_lossy(&mc.stderr));
+        flown += 1;
+    }
+    println!("{flown} of {} OpenRocket examples fly; each drawn, plotted, mapped and exported", files.len());
+    assert!(flown > 0);
+}

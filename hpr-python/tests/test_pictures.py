@@ -1,0 +1,159 @@
+"""The pictures and exports from Python: the rocket drawn, a flight's plots, a run's
+pictures, KML and GeoJSON read back with independent libraries (fastkml, geojson, shapely)
+and every coordinate checked against the flight's own latitude and longitude, and pandas."""
+
+import math
+import xml.etree.ElementTree as ET
+
+import pytest
+
+import hpr
+from conftest import first_rocket
+
+SVG = "{http://www.w3.org/2000/svg}"
+
+# WGS 84 (NIMA TR8350.2): the semi-major axis and flattening, for an independent small-offset
+# conversion of east and north metres into degrees (meridian and prime-vertical radii).
+A_M = 6378137.0
+F = 1 / 298.257223563
+
+
+def classes(svg):
+    root = ET.fromstring(svg)
+    return {c for element in root.iter() for c in element.get("class", "").split()}
+
+
+def local_degrees(lat0_deg, lon0_deg, east_m, north_m):
+    """Latitude and longitude of a point east_m, north_m from a pad, on the tangent plane."""
+    e2 = F * (2 - F)
+    phi = math.radians(lat0_deg)
+    w = math.sqrt(1 - e2 * math.sin(phi) ** 2)
+    meridian_m = A_M * (1 - e2) / w**3
+    prime_m = A_M / w
+    return lat0_deg + math.degrees(north_m / meridian_m), lon0_deg + math.degrees(east_m / (prime_m * math.cos(phi)))
+
+
+@pytest.fixture(scope="module")
+def run():
+    site = hpr.Environment(32.99, -106.97, 1400.0, wind_speed_m_s=5.0, wind_from_deg=270.0)
+    return hpr.MonteCarlo(
+        first_rocket(), site, 1.8, runs=40, seed=3, inclination_deg=85.0, heading_deg=270.0,
+        wind_sd_fraction=0.2, wind_from_sd_deg=15.0, mass_sd_fraction=0.03,
+    )
+
+
+def test_the_rocket_draws_every_part_with_its_cg_and_cp(rocket, tmp_path):
+    svg = rocket.draw(tmp_path / "rocket.svg")
+    assert (tmp_path / "rocket.svg").read_text() == svg == rocket._repr_svg_()
+    found = classes(svg)
+    for kind in ["nose", "tube", "fin-plan", "inner-tube", "motor", "mass", "cg", "cp", "caption"]:
+        assert kind in found, kind
+    caption = " ".join(t.text or "" for t in ET.fromstring(svg).iter(SVG + "text"))
+    assert f"static margin {rocket.static_margin_cal(0.0, 0.3):.2f} cal" in caption
+    assert f"length {rocket.length_m:.3f} m" in caption
+
+
+@pytest.mark.parametrize("kind", ["altitude_speed", "trajectory", "stability", "drag"])
+def test_each_flight_plot_is_an_svg_chart(first_flight, kind, tmp_path):
+    svg = first_flight.plot(kind, tmp_path / f"{kind}.svg")
+    root = ET.fromstring(svg)
+    assert root.tag == SVG + "svg"
+    lines = list(root.iter(SVG + "polyline"))
+    assert len(lines) >= 2, kind
+    texts = [t.text or "" for t in root.iter(SVG + "text")]
+    if kind in ("altitude_speed", "stability"):
+        assert "apogee" in texts and "rail_exit" in texts
+
+
+def test_an_unknown_plot_is_refused_with_the_kinds(first_flight):
+    with pytest.raises(hpr.HprError, match="a flight plot is one of altitude_speed, trajectory, stability, drag"):
+        first_flight.plot("height")
+
+
+def test_the_kml_read_back_holds_the_flights_own_latitude_and_longitude(first_flight, tmp_path):
+    from fastkml import kml
+
+    path = tmp_path / "flight.kml"
+    first_flight.to_kml(path, name="first flight")
+    document = kml.KML.parse(str(path))
+    placemarks = list(document.features[0].features)
+    line = placemarks[0].geometry
+    track = first_flight.geodetic_track()
+    assert len(line.coords) == len(first_flight) == len(track["latitude_deg"])
+    tol_deg, tol_m = 1e-9, 1e-3
+    for (lon, lat, alt), la, lo, al in zip(line.coords, track["latitude_deg"], track["longitude_deg"], track["altitude_m"]):
+        assert abs(lat - la) <= tol_deg and abs(lon - lo) <= tol_deg and abs(alt - al) <= tol_m
+    # The track is the recording's rows, moved from the pad: check it on the tangent plane too.
+    east, north = first_flight["position_east_m"], first_flight["position_north_m"]
+    for (lon, lat, _), e, n in zip(line.coords, east, north):
+        la, lo = local_degrees(32.99, -106.97, e, n)
+        assert abs(lat - la) < 1e-6 and abs(lon - lo) < 1e-6
+    landing = first_flight.landing
+    assert abs(line.coords[-1][1] - landing["latitude_deg"]) < 1e-6
+    assert abs(line.coords[-1][0] - landing["longitude_deg"]) < 1e-6
+    events = list(placemarks[1].features)
+    assert [e.name for e in events][:2] == ["liftoff", "rail_exit"]
+    assert len(events) == len(first_flight.events)
+
+
+def test_the_geojson_read_back_holds_the_track_to_the_bit(first_flight, tmp_path):
+    import geojson
+    from shapely.geometry import shape
+
+    path = tmp_path / "flight.geojson"
+    first_flight.to_geojson(path)
+    collection = geojson.loads(path.read_text())
+    assert collection.is_valid, collection.errors()
+    line = collection["features"][0]["geometry"]
+    track = first_flight.geodetic_track()
+    assert [c[1] for c in line["coordinates"]] == track["latitude_deg"].tolist()
+    assert [c[0] for c in line["coordinates"]] == track["longitude_deg"].tolist()
+    assert shape(line).geom_type == "LineString"
+    apogee = [f for f in collection["features"] if f["properties"].get("kind") == "apogee"][0]
+    assert abs(apogee["properties"]["height_above_ground_m"] - first_flight.apogee_m) < 1.0
+
+
+def test_a_runs_pictures_and_maps(run, tmp_path):
+    import geojson
+    from fastkml import kml
+    from shapely.geometry import Point, shape
+
+    for kind in ["landing", "apogee"]:
+        root = ET.fromstring(run.plot(kind, tmp_path / f"{kind}.svg"))
+        assert root.tag == SVG + "svg"
+    landing_texts = [t.text or "" for t in ET.fromstring(run.plot("landing")).iter(SVG + "text")]
+    assert "N" in landing_texts and any(t.endswith(" m") and t[0].isdigit() for t in landing_texts)
+
+    run.to_geojson(tmp_path / "run.geojson")
+    collection = geojson.loads((tmp_path / "run.geojson").read_text())
+    assert collection.is_valid
+    points = [f for f in collection["features"] if f["geometry"]["type"] == "Point"]
+    polygons = [shape(f["geometry"]) for f in collection["features"] if f["geometry"]["type"] == "Polygon"]
+    assert len(points) == run.flown and len(polygons) == 3
+    lat, lon = run["landing_latitude_deg"], run["landing_longitude_deg"]
+    for feature in points:
+        i = feature["properties"]["flight"]
+        assert feature["geometry"]["coordinates"][:2] == [lon[i], lat[i]]
+    one, two, three = polygons
+    assert one.is_valid and two.contains(one) and three.contains(two)
+    centre = Point(float(lon.mean()), float(lat.mean()))
+    assert one.contains(centre)
+
+    run.to_kml(tmp_path / "run.kml")
+    folders = list(kml.KML.parse(str(tmp_path / "run.kml")).features[0].features)
+    landings = list(folders[0].features)
+    assert len(landings) == run.flown
+    for placemark in landings:
+        i = int(placemark.name.split()[1])
+        lon_i, lat_i = placemark.geometry.coords[0][:2]
+        assert abs(lat_i - lat[i]) <= 1e-9 and abs(lon_i - lon[i]) <= 1e-9
+    assert len(list(folders[1].features)) == 3
+
+
+def test_to_pandas_keeps_every_column_and_its_units(first_flight, run):
+    frame = first_flight.to_pandas()
+    assert list(frame.columns) == first_flight.columns
+    assert frame["height_above_ground_m"].tolist() == first_flight["height_above_ground_m"].tolist()
+    table = run.to_pandas()
+    assert list(table.columns) == run.columns
+    assert table["outcome"].tolist() == run["outcome"].tolist()

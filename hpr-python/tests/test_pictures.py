@@ -2,6 +2,7 @@
 pictures, KML and GeoJSON read back with independent libraries (fastkml, geojson, shapely)
 and every coordinate checked against the flight's own latitude and longitude, and pandas."""
 
+import json
 import math
 import xml.etree.ElementTree as ET
 
@@ -23,14 +24,18 @@ def classes(svg):
     return {c for element in root.iter() for c in element.get("class", "").split()}
 
 
-def local_degrees(lat0_deg, lon0_deg, east_m, north_m):
-    """Latitude and longitude of a point east_m, north_m from a pad, on the tangent plane."""
+def local_degrees(lat0_deg, lon0_deg, east_m, north_m, up_m=0.0):
+    """Latitude and longitude of a point east_m, north_m and up_m from a pad at sea level, its
+    horizontal offsets as arcs of the meridian and prime-vertical circles raised by up_m."""
     e2 = F * (2 - F)
     phi = math.radians(lat0_deg)
     w = math.sqrt(1 - e2 * math.sin(phi) ** 2)
     meridian_m = A_M * (1 - e2) / w**3
     prime_m = A_M / w
-    return lat0_deg + math.degrees(north_m / meridian_m), lon0_deg + math.degrees(east_m / (prime_m * math.cos(phi)))
+    return (
+        lat0_deg + math.degrees(north_m / (meridian_m + up_m)),
+        lon0_deg + math.degrees(east_m / ((prime_m + up_m) * math.cos(phi))),
+    )
 
 
 @pytest.fixture(scope="module")
@@ -60,7 +65,7 @@ def test_each_flight_plot_is_an_svg_chart(first_flight, kind, tmp_path):
     assert root.tag == SVG + "svg"
     lines = list(root.iter(SVG + "polyline"))
     assert len(lines) >= 2, kind
-    texts = [t.text or "" for t in root.iter(SVG + "text")]
+    texts = [(t.text or "").strip() for t in root.iter(SVG + "text")]
     if kind in ("altitude_speed", "stability"):
         assert "apogee" in texts and "rail_exit" in texts
 
@@ -77,21 +82,32 @@ def test_the_kml_read_back_holds_the_flights_own_latitude_and_longitude(first_fl
     first_flight.to_kml(path, name="first flight")
     document = kml.KML.parse(str(path))
     placemarks = list(document.features[0].features)
-    line = placemarks[0].geometry
+    line = [f for f in placemarks if type(f).__name__ == "Placemark"][0].geometry
     track = first_flight.geodetic_track()
-    assert len(line.coords) == len(first_flight) == len(track["latitude_deg"])
+    assert len(track["latitude_deg"]) == len(first_flight)
     tol_deg, tol_m = 1e-9, 1e-3
-    for (lon, lat, alt), la, lo, al in zip(line.coords, track["latitude_deg"], track["longitude_deg"], track["altitude_m"]):
-        assert abs(lat - la) <= tol_deg and abs(lon - lo) <= tol_deg and abs(alt - al) <= tol_m
+    points = list(zip(track["latitude_deg"], track["longitude_deg"], track["altitude_m"]))
+    # fastkml drops a point that repeats the one before (an event's row at a step's end): every
+    # point it reads is the next of the track's, in order, and only repeats are missing.
+    j = 0
+    for lon, lat, alt in line.coords:
+        while j < len(points) and not (
+            abs(lat - points[j][0]) <= tol_deg and abs(lon - points[j][1]) <= tol_deg and abs(alt - points[j][2]) <= tol_m
+        ):
+            j += 1
+        assert j < len(points), (lon, lat, alt)
+        j += 1
+    assert len(line.coords) >= len(points) - len(first_flight.events)
     # The track is the recording's rows, moved from the pad: check it on the tangent plane too.
     east, north = first_flight["position_east_m"], first_flight["position_north_m"]
-    for (lon, lat, _), e, n in zip(line.coords, east, north):
-        la, lo = local_degrees(32.99, -106.97, e, n)
+    up = first_flight["position_up_m"] + 1400.0
+    for (lat, lon, _), e, n, u in zip(points, east, north, up):
+        la, lo = local_degrees(32.99, -106.97, e, n, u)
         assert abs(lat - la) < 1e-6 and abs(lon - lo) < 1e-6
     landing = first_flight.landing
     assert abs(line.coords[-1][1] - landing["latitude_deg"]) < 1e-6
     assert abs(line.coords[-1][0] - landing["longitude_deg"]) < 1e-6
-    events = list(placemarks[1].features)
+    events = list([f for f in placemarks if type(f).__name__ == "Folder"][0].features)
     assert [e.name for e in events][:2] == ["liftoff", "rail_exit"]
     assert len(events) == len(first_flight.events)
 
@@ -102,8 +118,9 @@ def test_the_geojson_read_back_holds_the_track_to_the_bit(first_flight, tmp_path
 
     path = tmp_path / "flight.geojson"
     first_flight.to_geojson(path)
-    collection = geojson.loads(path.read_text())
-    assert collection.is_valid, collection.errors()
+    assert geojson.loads(path.read_text()).is_valid
+    # geojson rounds coordinates as it reads; the exact numbers come from the JSON itself.
+    collection = json.loads(path.read_text())
     line = collection["features"][0]["geometry"]
     track = first_flight.geodetic_track()
     assert [c[1] for c in line["coordinates"]] == track["latitude_deg"].tolist()
@@ -121,12 +138,12 @@ def test_a_runs_pictures_and_maps(run, tmp_path):
     for kind in ["landing", "apogee"]:
         root = ET.fromstring(run.plot(kind, tmp_path / f"{kind}.svg"))
         assert root.tag == SVG + "svg"
-    landing_texts = [t.text or "" for t in ET.fromstring(run.plot("landing")).iter(SVG + "text")]
+    landing_texts = [(t.text or "").strip() for t in ET.fromstring(run.plot("landing")).iter(SVG + "text")]
     assert "N" in landing_texts and any(t.endswith(" m") and t[0].isdigit() for t in landing_texts)
 
     run.to_geojson(tmp_path / "run.geojson")
-    collection = geojson.loads((tmp_path / "run.geojson").read_text())
-    assert collection.is_valid
+    assert geojson.loads((tmp_path / "run.geojson").read_text()).is_valid
+    collection = json.loads((tmp_path / "run.geojson").read_text())
     points = [f for f in collection["features"] if f["geometry"]["type"] == "Point"]
     polygons = [shape(f["geometry"]) for f in collection["features"] if f["geometry"]["type"] == "Polygon"]
     assert len(points) == run.flown and len(polygons) == 3
@@ -140,14 +157,14 @@ def test_a_runs_pictures_and_maps(run, tmp_path):
     assert one.contains(centre)
 
     run.to_kml(tmp_path / "run.kml")
-    folders = list(kml.KML.parse(str(tmp_path / "run.kml")).features[0].features)
-    landings = list(folders[0].features)
+    folders = {f.name: f for f in kml.KML.parse(str(tmp_path / "run.kml")).features[0].features}
+    landings = list(folders["landings"].features)
     assert len(landings) == run.flown
     for placemark in landings:
         i = int(placemark.name.split()[1])
         lon_i, lat_i = placemark.geometry.coords[0][:2]
         assert abs(lat_i - lat[i]) <= 1e-9 and abs(lon_i - lon[i]) <= 1e-9
-    assert len(list(folders[1].features)) == 3
+    assert len(list(folders["ellipses"].features)) == 3
 
 
 def test_to_pandas_keeps_every_column_and_its_units(first_flight, run):

@@ -74,6 +74,33 @@ fn sim_writes_its_plots_maps_and_parquet_for_the_bundled_rocket() {
 }
 
 #[test]
+fn a_staged_flight_is_drawn_with_its_stages_and_maps_and_plots_every_body() {
+    let design = Path::new(env!("CARGO_MANIFEST_DIR")).join("../validation/designs/two-stage-rocket.json");
+    let dir = folder("staged");
+    let drawing = dir.join("rocket.svg");
+    let drawn = hpr(&["draw", design.to_str().unwrap(), "-o", drawing.to_str().unwrap()]);
+    assert!(drawn.status.success(), "{}", String::from_utf8_lossy(&drawn.stderr));
+    assert_eq!(text(&drawing).matches("class=\"stage-joint\"").count(), 1);
+    let output = sim_everything(Some(&design), &dir);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    check_sim_outputs(&dir);
+    let kml = text(&dir.join("flight.kml"));
+    assert_eq!(kml.matches("<LineString>").count(), 2);
+    assert!(kml.contains("<name>sustainer</name>") && kml.contains("<name>booster</name>"));
+    let geojson: serde_json::Value = serde_json::from_str(&text(&dir.join("flight.geojson"))).unwrap();
+    let lines: Vec<&str> = geojson["features"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|f| f["geometry"]["type"] == "LineString")
+        .map(|f| f["properties"]["body"].as_str().unwrap())
+        .collect();
+    assert_eq!(lines, ["sustainer", "booster"]);
+    let trajectory = text(&dir.join("plots").join("trajectory.svg"));
+    assert!(trajectory.contains("booster") && trajectory.contains("sustainer"));
+}
+
+#[test]
 fn a_map_file_of_the_wrong_kind_is_refused_before_the_flight() {
     let output = hpr(&["sim", "--kml", "flight.txt"]);
     assert!(!output.status.success());

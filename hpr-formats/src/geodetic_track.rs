@@ -5,7 +5,7 @@
 //! longitude); the altitude is the row's `altitude_m`, the centre of mass above sea level.
 
 use hpr_api::Site;
-use hpr_engine::flight::{column_index, offset_to_geodetic, Event, Flight, Sample};
+use hpr_engine::flight::{column_index, offset_to_geodetic, Event, Flight, Recording, Sample};
 use hpr_engine::monte_carlo::{Ellipse, MonteCarlo};
 
 /// A point on the map: degrees north and east, and metres above sea level.
@@ -34,8 +34,22 @@ pub fn sample_point(site: &Site, sample: &Sample) -> Option<GeoPoint> {
 
 /// Every row of a flight as a point, in time order (rows whose position is not finite left out).
 pub fn flight_track(flight: &Flight) -> Vec<GeoPoint> {
+    recording_track(&flight.site(), flight.recording())
+}
+
+/// Every row of a recording as a point, in time order (rows whose position is not finite left out).
+fn recording_track(site: &Site, recording: &Recording) -> Vec<GeoPoint> {
+    recording.rows().iter().filter_map(|row| sample_point(site, row)).collect()
+}
+
+/// Each body's name and track: the whole rocket's for a flight of one stage, and for a staged
+/// flight each of its bodies' (the stack's top first, whose track is [`flight_track`]).
+pub fn body_tracks(flight: &Flight) -> Vec<(String, Vec<GeoPoint>)> {
     let site = flight.site();
-    flight.recording().rows().iter().filter_map(|row| sample_point(&site, row)).collect()
+    if flight.bodies().is_empty() {
+        return vec![("rocket".to_owned(), flight_track(flight))];
+    }
+    flight.bodies().iter().map(|body| (body.name.clone(), recording_track(&site, &body.recording))).collect()
 }
 
 /// A flight's events with their points.

@@ -10,7 +10,7 @@ use hpr_engine::monte_carlo::statistics::landings_by_body;
 use hpr_engine::monte_carlo::MonteCarlo;
 use serde_json::{json, Value};
 
-use crate::geodetic_track::{ellipse_ring, event_name, event_points, flight_track, landing_points, GeoPoint};
+use crate::geodetic_track::{body_tracks, ellipse_ring, event_name, event_points, landing_points, GeoPoint};
 use crate::kml::ELLIPSE_POINTS;
 
 fn position(point: &GeoPoint) -> Value {
@@ -24,12 +24,17 @@ fn collection(features: Vec<Value>) -> Result<String> {
 
 /// A flight's GeoJSON: its path (a LineString a body) and a Point at each event.
 pub fn flight_geojson(flight: &Flight) -> Result<String> {
-    let track: Vec<Value> = flight_track(flight).iter().map(position).collect();
-    let mut features = vec![json!({
-        "type": "Feature",
-        "geometry": { "type": "LineString", "coordinates": track },
-        "properties": { "name": "rocket", "body": "rocket" },
-    })];
+    let mut features: Vec<Value> = body_tracks(flight)
+        .into_iter()
+        .map(|(body, track)| {
+            let track: Vec<Value> = track.iter().map(position).collect();
+            json!({
+                "type": "Feature",
+                "geometry": { "type": "LineString", "coordinates": track },
+                "properties": { "name": body, "body": body },
+            })
+        })
+        .collect();
     for (event, point) in event_points(flight) {
         features.push(json!({
             "type": "Feature",

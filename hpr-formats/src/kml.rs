@@ -10,7 +10,7 @@ use hpr_engine::flight::Flight;
 use hpr_engine::monte_carlo::statistics::landings_by_body;
 use hpr_engine::monte_carlo::MonteCarlo;
 
-use crate::geodetic_track::{ellipse_ring, event_name, event_points, flight_track, landing_points, GeoPoint};
+use crate::geodetic_track::{body_tracks, ellipse_ring, event_name, event_points, landing_points, GeoPoint};
 
 /// Points round each ellipse's ring.
 pub const ELLIPSE_POINTS: usize = 72;
@@ -47,11 +47,14 @@ fn point_placemark(name: &str, description: &str, point: &GeoPoint, altitude_mod
 /// A flight's KML: its path (one line a body) and a placemark at each event.
 pub fn flight_kml(flight: &Flight, name: &str) -> String {
     let mut body = String::new();
-    let _ = writeln!(
-        body,
-        "<Placemark><name>rocket</name><description>the centre of mass's path</description><LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString></Placemark>",
-        coordinates(&flight_track(flight))
-    );
+    for (name, track) in body_tracks(flight) {
+        let _ = writeln!(
+            body,
+            "<Placemark><name>{}</name><description>the centre of mass's path</description><LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString></Placemark>",
+            escape(&name),
+            coordinates(&track)
+        );
+    }
     body.push_str("<Folder><name>events</name>\n");
     let pad_m = flight.site().elevation_m;
     for (event, point) in event_points(flight) {

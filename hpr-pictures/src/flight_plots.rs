@@ -3,8 +3,9 @@
 //! time, and the axial drag coefficient against Mach number as flown. The events are marked on
 //! every plot against time.
 //!
-//! Each plot draws every body a flight follows ([`tracks`]): a flight of one body today, each
-//! separated body's own line once stages drop away.
+//! Each plot draws every body a flight follows ([`tracks`]): the whole rocket for a flight of one
+//! stage, and for a staged flight each body's own line (the stack's top and each stage that
+//! dropped away, every one from the pad, so their lines part at its separation).
 
 use hpr_api::{HprError, Result};
 use hpr_engine::flight::{column_index, Event, Flight, Recording};
@@ -60,10 +61,13 @@ pub struct Track<'a> {
     pub recording: &'a Recording,
 }
 
-/// The bodies a flight follows, each with its recording: one, the whole rocket, until a flight
-/// drops stages.
+/// The bodies a flight follows, each with its recording: the whole rocket for a flight of one
+/// stage, each of [`Flight::bodies`] for a staged one.
 pub fn tracks(flight: &Flight) -> Vec<Track<'_>> {
-    vec![Track { body: "rocket", recording: flight.recording() }]
+    if flight.bodies().is_empty() {
+        return vec![Track { body: "rocket", recording: flight.recording() }];
+    }
+    flight.bodies().iter().map(|body| Track { body: &body.name, recording: &body.recording }).collect()
 }
 
 /// The SVG of one kind of plot of `flight`.

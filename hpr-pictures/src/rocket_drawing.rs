@@ -3,12 +3,12 @@
 //! where it points at the viewer), inner tubes, rings, shoulders and motors dashed inside,
 //! launch lugs and rail buttons on top, masses marked where they sit (a packed one as its
 //! cylinder, a point mass as a diamond), the centre of gravity and centre of pressure at
-//! launch with their usual symbols, and a caption with the length, diameter, static margin and
-//! parachutes.
+//! launch with their usual symbols, a staged rocket's joints between stages with each stage's
+//! name, and a caption with the length, diameter, static margin, parachutes and stages.
 //!
 //! Every part is an SVG element whose `class` names its kind (`nose`, `tube`, `transition`,
 //! `fin-plan`, `fin-edge-on`, `inner-tube`, `ring`, `shoulder`, `launch-lug`, `rail-button`,
-//! `mass`, `motor`, `cg`, `cp`, `caption`), so a test or a stylesheet finds it. The drawing is
+//! `mass`, `motor`, `cg`, `cp`, `stage-joint`, `stage-name`, `caption`), so a test or a stylesheet finds it. The drawing is
 //! [`RocketDrawing::px_per_m`] pixels a metre, the nose tip at [`RocketDrawing::nose_tip_px`].
 
 use std::f64::consts::PI;
@@ -100,8 +100,9 @@ pub fn draw_rocket(rocket: &Rocket) -> Result<RocketDrawing> {
             ));
         }
     }
+    let stages = stage_joints(rocket, &drawing, half_height_m);
     let margin = rocket.margin(0.0, MARGIN_MACH)?;
-    let marks = cg_symbol(drawing.to_px(margin.cg_m, 0.0)) + &cp_symbol(drawing.to_px(margin.cp_m, 0.0));
+    let marks = stages + &cg_symbol(drawing.to_px(margin.cg_m, 0.0)) + &cp_symbol(drawing.to_px(margin.cp_m, 0.0));
     let caption = caption(rocket, &margin, (MARGIN_PX, height_px - CAPTION_PX + 18.0))?;
     let mut svg = String::new();
     let _ = writeln!(
@@ -119,6 +120,28 @@ pub fn draw_rocket(rocket: &Rocket) -> Result<RocketDrawing> {
     svg.push_str("</svg>\n");
     drawing.svg = svg;
     Ok(drawing)
+}
+
+/// A staged rocket's stages: a dashed line across the body where each stage below the top one
+/// joins the stack above it, and each stage's name over its fore end.
+fn stage_joints(rocket: &Rocket, drawing: &RocketDrawing, half_height_m: f64) -> String {
+    let mut joints = String::new();
+    for (index, stage) in rocket.stages().iter().enumerate() {
+        let x_m = rocket.component_extents_m().get(stage.first_component).map_or(0.0, |extent| extent.0);
+        if index > 0 {
+            let (top, bottom) = (drawing.to_px(x_m, half_height_m), drawing.to_px(x_m, -half_height_m));
+            let _ = writeln!(
+                joints,
+                "<line class=\"stage-joint\" x1=\"{x}\" y1=\"{y1}\" x2=\"{x}\" y2=\"{y2}\" stroke=\"#06c\" stroke-width=\"1.5\" stroke-dasharray=\"8,4\"/>",
+                x = px(top.0),
+                y1 = px(top.1),
+                y2 = px(bottom.1)
+            );
+        }
+        let (x, y) = drawing.to_px(x_m, half_height_m);
+        joints.push_str(&text("stage-name", (x + 4.0, y - 8.0), 13.0, "start", &stage.name));
+    }
+    joints
 }
 
 fn body_class(kind: &ComponentKind) -> &'static str {
@@ -283,13 +306,17 @@ fn caption(rocket: &Rocket, margin: &hpr_engine::rocket::Margin, (x, y): (f64, f
     );
     let motors: Vec<String> = rocket.placed_motors().into_iter().map(|m| m.designation).collect();
     let chutes: Vec<&str> = rocket.parachute_devices().iter().map(|p| p.name.as_str()).collect();
-    let second = format!(
+    let mut second = format!(
         "CG {:.3} m and CP {:.3} m aft of the nose tip; motor {}; parachutes {}",
         margin.cg_m,
         margin.cp_m,
         if motors.is_empty() { "none".to_owned() } else { motors.join(", ") },
         if chutes.is_empty() { "none".to_owned() } else { chutes.join(", ") }
     );
+    if !rocket.stages().is_empty() {
+        let names: Vec<&str> = rocket.stages().iter().map(|stage| stage.name.as_str()).collect();
+        let _ = write!(second, "; stages {}", names.join(", "));
+    }
     Ok(format!(
         "<g class=\"caption\">{}{}</g>\n",
         text("caption-line", (x, y), 15.0, "start", &first),

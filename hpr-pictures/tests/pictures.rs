@@ -140,3 +140,39 @@ fn the_runs_pictures_hold_their_marks_and_are_not_blank() {
     assert!(histogram.contains("<rect") && histogram.contains("mean"));
     assert!(painted_share(&render(&histogram)) > 0.01);
 }
+
+#[test]
+fn a_staged_rocket_is_drawn_with_its_stages_and_its_flight_plots_every_body() {
+    hpr_models::link();
+    let rocket = hpr_formats::example::two_stage_rocket().unwrap();
+    let drawing = draw_rocket(&rocket).unwrap();
+    assert_eq!(drawing.svg.matches("class=\"stage-joint\"").count(), 1);
+    assert!(has_text(&drawing.svg, "sustainer") && has_text(&drawing.svg, "booster"));
+    assert!(drawing.svg.contains("; stages sustainer, booster"));
+    // The joint lies where the booster's tube begins: the stack above is the single-stage rocket.
+    let single = hpr_formats::example::rocket().unwrap();
+    let joint_x = drawing.to_px(single.body_length_m(), 0.0).0;
+    let x1: f64 =
+        drawing.svg.split("class=\"stage-joint\" x1=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+    assert!((x1 - joint_x).abs() < 0.01, "the joint is drawn at {x1} px, the booster begins at {joint_x} px");
+    let pixmap = render(&drawing.svg);
+    let r = 0.0563 / 2.0;
+    let booster_middle_m = single.body_length_m() + hpr_formats::example::BOOSTER_TUBE_M / 2.0;
+    assert!(painted(&pixmap, drawing.to_px(booster_middle_m, r - 2.0 / drawing.px_per_m)));
+
+    let flight = Flight::new(
+        &rocket,
+        &hpr_formats::example::environment().unwrap(),
+        hpr_formats::example::RAIL_LENGTH_M,
+        hpr_formats::example::flight_options(),
+    )
+    .unwrap();
+    assert_eq!(flight.bodies().len(), 2);
+    let trajectory = plot_flight(&flight, FlightPlot::Trajectory).unwrap();
+    // Three panels, each a line a body, and the legend names both.
+    assert!(trajectory.matches("<polyline").count() >= 6);
+    assert!(has_text(&trajectory, "sustainer") && has_text(&trajectory, "booster"));
+    let altitude = plot_flight(&flight, FlightPlot::AltitudeSpeed).unwrap();
+    assert!(has_text(&altitude, "booster: height") && has_text(&altitude, "sustainer: height"));
+    assert!(painted_share(&render(&trajectory)) > 0.01);
+}

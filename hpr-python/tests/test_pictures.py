@@ -130,6 +130,25 @@ def test_the_geojson_read_back_holds_the_track_to_the_bit(first_flight, tmp_path
     assert abs(apogee["properties"]["height_above_ground_m"] - first_flight.apogee_m) < 1.0
 
 
+def test_a_staged_flight_is_drawn_mapped_and_plotted_body_by_body(tmp_path):
+    from test_stages import booster_rocket, fly
+
+    rocket = booster_rocket()
+    assert {"stage-joint", "stage-name"} <= classes(rocket.draw())
+    flight = fly(rocket)
+    path = tmp_path / "staged.geojson"
+    flight.to_geojson(path)
+    lines = [f for f in json.loads(path.read_text())["features"] if f["geometry"]["type"] == "LineString"]
+    assert [line["properties"]["body"] for line in lines] == [body["name"] for body in flight.bodies]
+    # Each body's line ends where that body landed, by its own latitude and longitude.
+    for line, body in zip(lines, flight.bodies):
+        longitude_deg, latitude_deg, _ = line["geometry"]["coordinates"][-1]
+        assert latitude_deg == pytest.approx(body["landing"]["latitude_deg"], abs=1e-6)
+        assert longitude_deg == pytest.approx(body["landing"]["longitude_deg"], abs=1e-6)
+    svg = flight.plot("trajectory")
+    assert "booster" in svg and "sustainer" in svg
+
+
 def test_a_runs_pictures_and_maps(run, tmp_path):
     import geojson
     from fastkml import kml

@@ -22,6 +22,9 @@
 //! - **Descent under canopy** ([`Dynamics::descent_acceleration`]): a point mass with the
 //!   attitude frozen, drag −½ρ(Σ C_D S)|v − w|(v − w) of every open canopy; added air mass is
 //!   left out, so the canopy opens faster than RocketPy's; the steady descent rate is the same.
+//!   With [`DescentModel::Terminal`], once the net acceleration is under 1% of gravity the
+//!   velocity is set to the terminal velocity at each position and only the position is
+//!   integrated ([`super::terminal_descent`]), until another canopy opens.
 //!
 //! The zero-lift drag is always one [`Drag`] model: the one the flight is given, or the
 //! airframe's own. What the equations keep of the models' answers between evaluations is in one
@@ -32,6 +35,7 @@ use nalgebra::Matrix3;
 use super::integrator::StateVector;
 use super::model_cache::ModelCache;
 use super::state::{self, POSITION, QUATERNION, RATES, VELOCITY};
+use super::terminal_descent::{balancing_velocity, TERMINAL_NET_FRACTION};
 use crate::airframe::{AeroQuery, Airframe, LiftingSurface, MassProperties};
 use crate::environment::Environment;
 use hpr_api::{AirState, Drag, DragContext, RecoveryContext, Result, Vector3, WindContext};
@@ -207,6 +211,26 @@ pub struct Dynamics<'a> {
     /// A dropped stage before its apogee: it coasts up nose first under its own zero-lift drag
     /// (as a stable body would) and tumbles only once it turns over.
     pub coasting_nose_first: bool,
+    /// How the descent under canopy is flown.
+    pub descent_model: DescentModel,
+    /// Under canopy at the terminal velocity ([`DescentModel::Terminal`]): the velocity is set
+    /// from the position and only the position is integrated.
+    pub at_terminal_velocity: bool,
+}
+
+/// How a flight flies its descent under open canopies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DescentModel {
+    /// The canopies' drag and gravity integrated as they are, the velocity relaxing to the
+    /// terminal one: exact to the tolerances, and stiff (most of a flight's steps).
+    #[default]
+    Integrated,
+    /// Once the net acceleration is under 1% of gravity, the velocity set to the terminal
+    /// velocity at each position and only the position integrated
+    /// ([`super::terminal_descent`]): about a tenth of the descent's steps, its landing within
+    /// what the book's Recovery chapter measures of the integrated one.
+    Terminal,
 }
 
 impl<'a> Dynamics<'a> {
@@ -249,10 +273,15 @@ impl<'a> Dynamics<'a> {
             open_canopies: Vec::with_capacity(airframe.parachutes().len()),
             tumbling_drag_area_m2: 0.0,
             coasting_nose_first: false,
+            descent_model: DescentModel::Integrated,
+            at_terminal_velocity: false,
         }
     }
 
     /// The air at a height above the pad, and the wind there (ENU, m/s).
+    // Inlined into the derivative as it was before `settle` called it too: a call returning the
+    // air by copy cost a tenth of the derivative's own work.
+    #[inline(always)]
     fn air_and_wind(&mut self, time_s: f64, height_above_pad_m: f64) -> Result<(AirState, Vector3)> {
         let elevation_m = self.environment.site().elevation_m;
         let height_m = elevation_m + height_above_pad_m;
@@ -294,9 +323,13 @@ impl<'a> Dynamics<'a> {
     pub fn derivative(&mut self, time_s: f64, y: &StateVector, dy: &mut StateVector, keep: bool) -> Result<()> {
         let (mass, thrust_if_burning) = self.cache.mass_and_thrust(self.airframe, time_s)?;
         let position = state::position(y);
-        let velocity = state::velocity(y);
         let (air, wind) = self.air_and_wind(time_s, position.z)?;
         let gravity = self.cache.gravity(self.environment.gravity().as_ref(), self.environment.site(), position)?;
+        let velocity = if self.at_terminal_velocity {
+            self.terminal_velocity(time_s, &air, wind, gravity, mass.mass_kg)?
+        } else {
+            state::velocity(y)
+        };
         let coriolis = -2.0 * self.earth_rate_enu_rad_s.cross(&velocity);
         let relative_enu = velocity - wind;
         let airspeed = relative_enu.norm();
@@ -360,14 +393,111 @@ impl<'a> Dynamics<'a> {
                 }
             }
         };
+        evaluation.acceleration_enu_m_s2 = acceleration;
+        if self.at_terminal_velocity {
+            // The velocity is set from the position, not integrated: the state kept is the one
+            // with it set, as `settle` sets it.
+            for i in 0..3 {
+                dy[VELOCITY + i] = 0.0;
+            }
+            if keep {
+                let mut settled = *y;
+                settled[VELOCITY..VELOCITY + 3].copy_from_slice(velocity.as_slice());
+                self.last = Some((time_s, settled, evaluation));
+            }
+            return Ok(());
+        }
         dy[VELOCITY] = acceleration.x;
         dy[VELOCITY + 1] = acceleration.y;
         dy[VELOCITY + 2] = acceleration.z;
-        evaluation.acceleration_enu_m_s2 = acceleration;
         if keep {
             self.last = Some((time_s, *y, evaluation));
         }
         Ok(())
+    }
+
+    /// The terminal velocity over the ground at `time_s` in `air` and `wind` (ENU, m/s): the
+    /// wind plus the velocity through the air at which the open canopies' drag balances
+    /// gravity and the Coriolis acceleration. The canopies' drag area is asked at Mach 0 for a
+    /// first balance and again at that balance's Mach number; the Coriolis acceleration is
+    /// taken at the first balance's velocity.
+    fn terminal_velocity(
+        &mut self,
+        time_s: f64,
+        air: &AirState,
+        wind: Vector3,
+        gravity: Vector3,
+        mass_kg: f64,
+    ) -> Result<Vector3> {
+        let first_area_m2 = self.canopies_drag_area_m2(time_s, 0.0, air)?;
+        let first = balancing_velocity(gravity, first_area_m2, air.density_kg_m3, mass_kg);
+        let pull = gravity - 2.0 * self.earth_rate_enu_rad_s.cross(&(wind + first));
+        let area_m2 = self.canopies_drag_area_m2(time_s, first.norm() / air.speed_of_sound_m_s, air)?;
+        Ok(wind + balancing_velocity(pull, area_m2, air.density_kg_m3, mass_kg))
+    }
+
+    /// Sets the velocity of `y` at `time_s` to the terminal velocity at its position, when the
+    /// descent is flown at it (else leaves `y` as it is).
+    #[inline]
+    pub fn settle(&mut self, time_s: f64, y: &mut StateVector) -> Result<()> {
+        if !self.at_terminal_velocity {
+            return Ok(());
+        }
+        let position = state::position(y);
+        let (mass, _) = self.cache.mass_and_thrust(self.airframe, time_s)?;
+        let (air, wind) = self.air_and_wind(time_s, position.z)?;
+        let gravity = self.cache.gravity(self.environment.gravity().as_ref(), self.environment.site(), position)?;
+        let velocity = self.terminal_velocity(time_s, &air, wind, gravity, mass.mass_kg)?;
+        y[VELOCITY..VELOCITY + 3].copy_from_slice(velocity.as_slice());
+        Ok(())
+    }
+
+    /// [`Dynamics::settle`] for a recording row between steps, the model patches put back after
+    /// (as [`Dynamics::evaluate_detached`] does).
+    pub fn settle_detached(&mut self, time_s: f64, y: &mut StateVector) -> Result<()> {
+        if !self.at_terminal_velocity {
+            return Ok(());
+        }
+        let saved = self.cache.clone();
+        let settled = self.settle(time_s, y);
+        self.cache.restore_approximations(&saved);
+        settled
+    }
+
+    /// True when the descent may from now on be flown at the terminal velocity (and it is
+    /// then): the flight asks for it ([`DescentModel::Terminal`]), only open canopies hold it
+    /// up, and the last evaluation's net acceleration was under [`TERMINAL_NET_FRACTION`] of
+    /// gravity.
+    pub fn enter_terminal_descent(&mut self) -> bool {
+        if self.at_terminal_velocity
+            || self.descent_model != DescentModel::Terminal
+            || self.phase != Phase::Descent
+            || self.open_canopies.is_empty()
+            || self.coasting_nose_first
+        {
+            return false;
+        }
+        let Some((_, _, evaluation)) = &self.last else { return false };
+        let net = evaluation.acceleration_enu_m_s2.norm();
+        // Gravity near the ground: the net acceleration's bound need not be sharper than that.
+        if net < TERMINAL_NET_FRACTION * 9.80665 {
+            self.at_terminal_velocity = true;
+        }
+        self.at_terminal_velocity
+    }
+
+    /// The drag area of the open canopies at `time_s`, `mach` and `air`, m².
+    fn canopies_drag_area_m2(&self, time_s: f64, mach: f64, air: &AirState) -> Result<f64> {
+        let mut drag_area_m2 = 0.0;
+        for &(index, open_time_s) in &self.open_canopies {
+            let parachute = &self.airframe.parachutes()[index];
+            drag_area_m2 += parachute.drag.drag_area_m2(&RecoveryContext {
+                time_since_deployment_s: time_s - open_time_s,
+                mach,
+                air: *air,
+            })?;
+        }
+        Ok(drag_area_m2)
     }
 
     /// On the rail: the acceleration along the rail's axis, (T − D)/m + g·û, never below zero,
@@ -430,8 +560,8 @@ impl<'a> Dynamics<'a> {
     fn descent_acceleration(&mut self, time_s: f64, evaluation: &mut Evaluation) -> Result<Vector3> {
         // A dropped stage's own drag counts only until a canopy opens, as OpenRocket's descent
         // under canopy leaves the body's drag out; any other body's is 0 here.
-        let mut drag_area_m2 = if !self.open_canopies.is_empty() {
-            0.0
+        let drag_area_m2 = if !self.open_canopies.is_empty() {
+            self.canopies_drag_area_m2(time_s, evaluation.mach, &evaluation.air)?
         } else if self.coasting_nose_first {
             let query = AeroQuery {
                 mach: evaluation.mach,
@@ -445,14 +575,6 @@ impl<'a> Dynamics<'a> {
         } else {
             self.tumbling_drag_area_m2
         };
-        for &(index, open_time_s) in &self.open_canopies {
-            let parachute = &self.airframe.parachutes()[index];
-            drag_area_m2 += parachute.drag.drag_area_m2(&RecoveryContext {
-                time_since_deployment_s: time_s - open_time_s,
-                mach: evaluation.mach,
-                air: evaluation.air,
-            })?;
-        }
         let air = evaluation.air;
         let drag = -0.5 * air.density_kg_m3 * drag_area_m2 * evaluation.airspeed_m_s * evaluation.relative_enu_m_s;
         evaluation.axial_coefficient = drag_area_m2 / self.reference_area_m2;

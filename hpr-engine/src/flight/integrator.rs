@@ -136,6 +136,11 @@ pub enum Attempt {
 /// and under canopy): the position and the velocity.
 pub const TRANSLATION_LEN: usize = 6;
 
+/// How many components lead the state vector that move when the velocity is held as well (at
+/// the terminal velocity under canopy, where the velocity is set from the position): the
+/// position.
+pub const POSITION_LEN: usize = 3;
+
 /// Tries one step of length `h` from `(t0, y0)` whose derivative there is `f0`, its arithmetic
 /// on the first `MOVING` components: [`STATE_LEN`] moves them all; [`TRANSLATION_LEN`] is for a
 /// state whose components from there on have a derivative of exactly +0 at every stage (`rhs`
@@ -335,6 +340,44 @@ mod tests {
                         }
                         all
                     };
+                    assert_eq!(bits(&a), bits(&b), "h {h}");
+                }
+                (Attempt::Rejected { retry_h: a }, Attempt::Rejected { retry_h: b }) => {
+                    assert_eq!(a.to_bits(), b.to_bits(), "h {h}")
+                }
+                (a, b) => panic!("h {h}: {a:?} against {b:?}"),
+            }
+        }
+    }
+
+    /// Only the position moves; the velocity, attitude and rates are held (derivative +0).
+    fn held_velocity(_t: f64, y: &StateVector, dy: &mut StateVector) -> Result<()> {
+        for i in 0..POSITION_LEN {
+            dy[i] = -0.3 * y[i] + (i as f64) * y[(i + 1) % POSITION_LEN].sin() + y[POSITION_LEN + i];
+        }
+        for d in dy.iter_mut().skip(POSITION_LEN) {
+            *d = 0.0;
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn a_position_step_is_the_full_step_bit_for_bit() {
+        let mut y0 = [0.0; STATE_LEN];
+        for (i, v) in y0.iter_mut().enumerate() {
+            *v = 0.4 + 0.11 * i as f64;
+        }
+        y0[4] = -0.0;
+        let mut f0 = [0.0; STATE_LEN];
+        held_velocity(0.0, &y0, &mut f0).unwrap();
+        let tolerances = Tolerances { relative: 1e-8, absolute: [1e-6; STATE_LEN] };
+        for h in [1e-3, 0.05, 0.4, 3.0] {
+            let full = attempt_step::<STATE_LEN, _>(&mut held_velocity, 0.5, &y0, &f0, h, &tolerances).unwrap();
+            let held = attempt_step::<POSITION_LEN, _>(&mut held_velocity, 0.5, &y0, &f0, h, &tolerances).unwrap();
+            match (full, held) {
+                (Attempt::Accepted { step: a, next_h: ha }, Attempt::Accepted { step: b, next_h: hb }) => {
+                    assert_eq!(ha.to_bits(), hb.to_bits(), "h {h}");
+                    let bits = |s: &Step| s.y1.iter().chain(&s.f1).map(|v| v.to_bits()).collect::<Vec<_>>();
                     assert_eq!(bits(&a), bits(&b), "h {h}");
                 }
                 (Attempt::Rejected { retry_h: a }, Attempt::Rejected { retry_h: b }) => {

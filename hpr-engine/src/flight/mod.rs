@@ -29,6 +29,7 @@ mod model_cache;
 mod recording;
 mod run;
 mod state;
+mod terminal_descent;
 
 use std::borrow::Cow;
 use std::sync::Arc;
@@ -37,7 +38,7 @@ use hpr_api::{Drag, HprError, Result, Site};
 use serde::{Deserialize, Serialize};
 
 pub use bodies::Body;
-pub use dynamics::{JetDamping, MomentReference};
+pub use dynamics::{DescentModel, JetDamping, MomentReference};
 pub use events::{Event, EventKind};
 pub use geodesy::offset_to_geodetic;
 pub use metrics::{EnvelopeFlag, Landing, Summary, ALPHA_WATCH_MIN_MACH};
@@ -87,6 +88,9 @@ pub struct FlightOptions {
     pub jet_damping: JetDamping,
     /// The point the aerodynamic moments are taken about (the centre of mass by default).
     pub moment_reference: MomentReference,
+    /// How the descent under canopy is flown: integrated as it is (by default), or at the
+    /// terminal velocity once the canopies hold the rocket there (a tenth of its steps).
+    pub descent: DescentModel,
 }
 
 impl Default for FlightOptions {
@@ -103,6 +107,7 @@ impl Default for FlightOptions {
             coriolis: true,
             jet_damping: JetDamping::Full,
             moment_reference: MomentReference::CentreOfMass,
+            descent: DescentModel::Integrated,
         }
     }
 }

@@ -88,6 +88,7 @@ impl ModelCache {
     /// quadratic patch: the model asked at three heights [`AIR_PATCH_HALF_WIDTH_M`] apart and
     /// interpolated between them, made afresh outside them; a height where the model refuses a
     /// neighbour is asked directly.
+    #[inline(always)]
     pub fn air(&mut self, atmosphere: &dyn Atmosphere, height_m: f64) -> Result<AirState> {
         let at = |h: f64| atmosphere.air(&AtmosphereContext { height_m: h });
         if !self.interpolate_air {
@@ -124,6 +125,7 @@ impl ModelCache {
     /// linearised, from a first-order Taylor patch: the model's value and gradient at a point,
     /// used within [`GRAVITY_PATCH_RADIUS_M`] of it and made afresh beyond (the model asked four
     /// times a patch instead of six times a step).
+    #[inline(always)]
     pub fn gravity(&mut self, model: &dyn Gravity, site: Site, position: Vector3) -> Result<Vector3> {
         let at = |p: Vector3| model.acceleration_enu_m_s2(&GravityContext { site, position_enu_m: p });
         if !self.linearise_gravity {
@@ -149,6 +151,7 @@ impl ModelCache {
     /// The mass properties at `time_s` and, under power, the thrust (None after the last
     /// burnout, where the thrust is asked on its own): under power both asked once for a time
     /// and kept until another is asked; after burnout the mass properties asked once.
+    #[inline(always)]
     pub fn mass_and_thrust(&mut self, airframe: &dyn Airframe, time_s: f64) -> Result<(MassProperties, Option<f64>)> {
         if time_s >= self.burnout_s {
             if let Some(dry) = self.after_burnout {

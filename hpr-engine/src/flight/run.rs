@@ -5,7 +5,9 @@ use hpr_api::{HprError, Result, Vector3};
 use super::dynamics::{angle_of_attack_rad, Dynamics, Evaluation, Phase};
 use super::events::{find_crossing, Event, EventKind};
 use super::geodesy::offset_to_geodetic;
-use super::integrator::{attempt_step, Attempt, StateVector, Step, Tolerances, STATE_LEN, TRANSLATION_LEN};
+use super::integrator::{
+    attempt_step, Attempt, StateVector, Step, Tolerances, POSITION_LEN, STATE_LEN, TRANSLATION_LEN,
+};
 use super::metrics::{self, EnvelopeFlag, Landing, RowExtremes, Summary};
 use super::recording::{Recording, Sample, COLUMN_COUNT};
 use super::state::{self, QUATERNION};
@@ -178,6 +180,7 @@ pub fn fly_from(
         options.moment_reference,
     );
     dynamics.phase = Phase::Rail;
+    dynamics.descent_model = options.descent;
 
     let length_m = airframe.length_m();
     let guides = airframe.rail_guides();
@@ -505,7 +508,8 @@ impl Run<'_> {
                         break;
                     }
                     if t > step.t0 {
-                        let y = step.interpolate(t);
+                        let mut y = step.interpolate(t);
+                        self.dynamics.settle_detached(t, &mut y)?;
                         let sample = self.sample(t, &y, false)?;
                         self.keep_row(sample);
                     }
@@ -616,6 +620,7 @@ impl Run<'_> {
             }
             let tolerances = self.tolerances;
             let held_attitude = self.dynamics.phase != Phase::Free;
+            let held_velocity = self.dynamics.at_terminal_velocity;
             let dynamics = &mut self.dynamics;
             // A step that ends at a scheduled time (burnout, a deployment) is asked its models
             // just before it, so what changes there changes in the next step, not in this one.
@@ -630,7 +635,10 @@ impl Run<'_> {
             };
             // On the rail and under canopy the attitude and rates are held (their derivatives
             // +0), and the stepper leaves their arithmetic out, the same step bit for bit.
-            let stepped = if held_attitude {
+            // At the terminal velocity the velocity is held too, and set after the step.
+            let stepped = if held_velocity {
+                attempt_step::<POSITION_LEN, _>(&mut rhs, t, &y, &f, h_try, &tolerances)
+            } else if held_attitude {
                 attempt_step::<TRANSLATION_LEN, _>(&mut rhs, t, &y, &f, h_try, &tolerances)
             } else {
                 attempt_step::<STATE_LEN, _>(&mut rhs, t, &y, &f, h_try, &tolerances)
@@ -645,7 +653,7 @@ impl Run<'_> {
                 }
                 other => other?,
             };
-            let (step, next_h) = match attempt {
+            let (mut step, next_h) = match attempt {
                 Attempt::Rejected { retry_h } => {
                     if retry_h < 1e-12 {
                         return Err(HprError::Integration(format!("the step length fell below 1e-12 s at {t:.6} s")));
@@ -660,6 +668,7 @@ impl Run<'_> {
                 self.rows_in(&step, te, false)?;
                 y = step.interpolate(te);
                 normalise(&mut y);
+                self.dynamics.settle(te, &mut y)?;
                 t = te;
                 self.handle_crossing(crossing, t, &y)?;
                 f = self.evaluate(t, &y)?.1;
@@ -668,11 +677,18 @@ impl Run<'_> {
                 continue;
             }
             let t1 = if reaches_node { next_node } else { step.t1() };
+            self.dynamics.settle(t1, &mut step.y1)?;
             self.rows_in(&step, t1, true)?;
             y = step.y1;
             normalise(&mut y);
             t = t1;
             f = step.f1;
+            if self.dynamics.enter_terminal_descent() {
+                // From here the velocity is set from the position: set it, and start the
+                // position's steps from its derivative there.
+                self.dynamics.settle(t, &mut y)?;
+                f = self.evaluate(t, &y)?.1;
+            }
             if reaches_node {
                 if self.handle_nodes(t, &y)? {
                     h = h.min(FIRST_STEP_S);
@@ -740,6 +756,8 @@ impl Run<'_> {
         }
         self.canopies[index] = Canopy::Open;
         self.dynamics.open_canopies.push((index, t));
+        // A canopy opening (or cut away) upsets the balance: the velocity is integrated again.
+        self.dynamics.at_terminal_velocity = false;
         for (other, parachute) in self.airframe.parachutes().iter().enumerate() {
             if parachute.released_by == Some(index) {
                 self.canopies[other] = Canopy::Released;

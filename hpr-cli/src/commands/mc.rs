@@ -3,9 +3,8 @@
 //! `MonteCarlo.to_csv()`), `--json` the summaries for programs.
 
 use std::fmt::Write as _;
-use std::io::{IsTerminal, Write as _};
+use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use hpr_api::{HprError, Result};
@@ -13,6 +12,7 @@ use hpr_engine::monte_carlo::{
     Dispersion, Ellipse, MonteCarlo, MonteCarloOptions, RunFigures, Sensitivity, Spread, StreamedRun,
 };
 
+use super::mc_progress::RunProgress;
 use super::parquet_export::{write_parquet, Values};
 use super::pictures::RunPictureArgs;
 use super::setup::SetupArgs;
@@ -111,17 +111,12 @@ pub fn run(args: &McArgs) -> Result<String> {
         flight: setup.options.clone(),
     };
     let started = Instant::now();
-    let done = AtomicUsize::new(0);
-    let show_progress = std::io::stderr().is_terminal() && !args.json;
-    let progress = || {
-        let flown = done.fetch_add(1, Ordering::Relaxed) + 1;
-        if show_progress && (flown % (args.runs / 100).max(1) == 0 || flown == args.runs) {
-            let _ = write!(std::io::stderr(), "\r{:>3}% {flown}/{} flights", 100 * flown / args.runs, args.runs);
-        }
-    };
     // With an export, the flights go to the file as they fly and only the summaries stay.
     // Pictures, maps and Parquet need every flight: the run keeps them and writes the file after.
     let keep_flights = args.pictures.wanted() || args.export.as_ref().is_some_and(|p| is_parquet(p));
+    let streamed_file = args.export.clone().filter(|_| !keep_flights);
+    let bar = RunProgress::new(args.runs, std::io::stderr().is_terminal() && !args.json, streamed_file);
+    let progress = || bar.flight_flown();
     let streamed = match &args.export {
         Some(path) if !keep_flights => {
             // A bad deviation is refused before the file is made.
@@ -155,9 +150,7 @@ pub fn run(args: &McArgs) -> Result<String> {
             StreamedRun { figures: run.figures(), run }
         }
     };
-    if show_progress {
-        let _ = writeln!(std::io::stderr());
-    }
+    bar.finish();
     let elapsed_s = started.elapsed().as_secs_f64();
     let (run, figures) = (&streamed.run, &streamed.figures);
     let pictures = args.pictures.write(run, &setup.environment.site(), setup.rocket.name())?;

@@ -5,6 +5,7 @@ pub mod convert;
 pub mod draw;
 pub mod issues;
 pub mod mc;
+pub mod mc_progress;
 pub mod model_flag;
 pub mod models;
 pub mod motor_table;

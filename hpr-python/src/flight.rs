@@ -259,11 +259,31 @@ impl PyFlight {
     ///
     /// Args:
     ///     kind: which plot (``"altitude_speed"`` by default).
-    ///     path: a file to write the SVG to.
-    #[pyo3(signature = (kind="altitude_speed", path=None))]
-    fn plot(&self, kind: &str, path: Option<PathBuf>) -> PyResult<String> {
-        let kind: FlightPlot = kind.parse().py()?;
-        text_to(path, plot_flight(&self.inner, kind).py()?)
+    ///     path: a file to write it to (SVG; with matplotlib, any format ``savefig`` knows).
+    ///     backend: ``"svg"`` (the default) returns hpr's own SVG text; ``"matplotlib"``
+    ///         draws the same plot with matplotlib (``pip install hpr-sim[plot]``) and returns
+    ///         its ``Figure`` (``hpr.plotting.flight_figure``).
+    ///
+    /// Raises:
+    ///     HprError: an unknown kind or backend, with the choices named.
+    ///     ImportError: ``backend="matplotlib"`` without matplotlib installed.
+    #[pyo3(signature = (kind="altitude_speed", path=None, backend="svg"))]
+    fn plot(slf: &Bound<'_, Self>, kind: &str, path: Option<PathBuf>, backend: &str) -> PyResult<PyObject> {
+        let py = slf.py();
+        let parsed: FlightPlot = kind.parse().py()?;
+        match backend {
+            "svg" => {
+                Ok(text_to(path, plot_flight(&slf.get().inner, parsed).py()?)?.into_pyobject(py)?.into_any().unbind())
+            }
+            "matplotlib" => {
+                let figure = py.import("hpr.plotting")?.getattr("flight_figure")?.call1((slf, parsed.name()))?;
+                if let Some(path) = path {
+                    figure.call_method1("savefig", (path,))?;
+                }
+                Ok(figure.unbind())
+            }
+            other => Err(HprError::invalid(format!("a plot's backend is svg or matplotlib, got `{other}`"))).py(),
+        }
     }
 
     /// Writes the flight's path (longitude, latitude, altitude above sea level) and its events

@@ -1,10 +1,12 @@
 //! `hpr.MonteCarlo`: the rocket flown many times with its inputs scattered, as `hpr mc` flies it.
 
+use hpr_api::HprError;
 use hpr_engine::flight::FlightOptions;
 use hpr_engine::monte_carlo::{Dispersion, MonteCarlo, MonteCarloOptions};
 use numpy::PyArray1;
-use pyo3::exceptions::PyKeyError;
+use pyo3::exceptions::{PyImportError, PyKeyError};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 use std::path::PathBuf;
 
@@ -54,10 +56,14 @@ use crate::rocket::PyRocket;
 ///     flights: ``(start, stop)`` to fly only flights ``start`` to ``stop - 1`` of the run (a
 ///         slice, flown elsewhere and joined with ``join``; ``hpr.dask`` flies a run so);
 ///         every flight by default. A slice's flights are the whole run's, bit for bit.
+///     progress: show a progress bar as the flights fly (tqdm's: in a terminal or a
+///         notebook, ``pip install hpr-sim[progress]``); not with ``flights``.
 ///
 /// Raises:
 ///     HprError: a standard deviation negative or not finite (named), a run count out of
-///         range, a drag function beside a drag table, or a nominal flight that can't fly.
+///         range, a drag function beside a drag table, a nominal flight that can't fly, or
+///         ``progress`` with ``flights``.
+///     ImportError: ``progress=True`` without tqdm installed.
 #[pyclass(name = "MonteCarlo", module = "hpr", frozen, mapping)]
 #[derive(Debug)]
 pub struct PyMonteCarlo {
@@ -74,7 +80,7 @@ impl PyMonteCarlo {
         drag_table=None, drag=None, mass_sd_fraction=0.0, cg_sd_m=0.0, drag_sd_fraction=0.0,
         impulse_sd_fraction=0.0, burn_time_sd_fraction=0.0, delay_sd_s=0.0, wind_sd_fraction=0.0,
         wind_from_sd_deg=0.0, inclination_sd_deg=0.0, heading_sd_deg=0.0, deployment_lag_sd_s=0.0,
-        flights=None
+        flights=None, progress=false
     ))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
@@ -100,6 +106,7 @@ impl PyMonteCarlo {
         heading_sd_deg: f64,
         deployment_lag_sd_s: f64,
         flights: Option<(usize, usize)>,
+        progress: bool,
     ) -> PyResult<Self> {
         let drag_failure = Failure::default();
         // The same drag as a Flight of these arguments (and `hpr mc`) flies.
@@ -123,11 +130,17 @@ impl PyMonteCarlo {
             flight: FlightOptions { inclination_deg, heading_deg, drag: drag_model, ..FlightOptions::default() },
         };
         let (airframe, site) = (rocket.inner(), environment.inner());
-        // The run flies without the GIL; a drag or wind function takes it for each call.
-        let result = py.allow_threads(|| match flights {
-            None => MonteCarlo::run(airframe, site, rail_length_m, &options),
-            Some((start, stop)) => MonteCarlo::run_slice(airframe, site, rail_length_m, &options, start..stop),
+        let bar = if progress { Some(ProgressBar::new(py, runs, flights.is_some())?) } else { None };
+        // The run flies without the GIL; a drag or wind function takes it for each call, and
+        // so does the progress bar for each flight.
+        let result = py.allow_threads(|| match (flights, &bar) {
+            (None, Some(bar)) => MonteCarlo::run_with_progress(airframe, site, rail_length_m, &options, &|| bar.step()),
+            (None, None) => MonteCarlo::run(airframe, site, rail_length_m, &options),
+            (Some((start, stop)), _) => MonteCarlo::run_slice(airframe, site, rail_length_m, &options, start..stop),
         });
+        if let Some(bar) = bar {
+            bar.close(py)?;
+        }
         let failures = std::iter::once(&drag_failure).chain(environment.wind_failure());
         if let Some(error) = Failure::take_first(failures) {
             return Err(error);
@@ -316,5 +329,40 @@ impl PyMonteCarlo {
             self.inner.flown(),
             self.inner.failed()
         )
+    }
+}
+
+/// A tqdm bar over a run's flights (`tqdm.auto`: a widget in a notebook, text in a terminal).
+#[derive(Debug)]
+struct ProgressBar {
+    bar: Py<PyAny>,
+}
+
+impl ProgressBar {
+    fn new(py: Python<'_>, runs: usize, slice: bool) -> PyResult<Self> {
+        if slice {
+            return Err(HprError::invalid("progress=True shows a whole run's flights; a slice (flights=) has none"))
+                .py();
+        }
+        let tqdm = py
+            .import("tqdm.auto")
+            .map_err(|_| PyImportError::new_err("progress=True needs tqdm: pip install tqdm (or hpr-sim[progress])"))?;
+        let keywords = PyDict::new(py);
+        keywords.set_item("total", runs)?;
+        keywords.set_item("unit", "flight")?;
+        keywords.set_item("desc", "hpr.MonteCarlo")?;
+        Ok(Self { bar: tqdm.getattr("tqdm")?.call((), Some(&keywords))?.unbind() })
+    }
+
+    /// One more flight flown (from any thread; takes the GIL). A bar that fails to draw does
+    /// not stop the run.
+    fn step(&self) {
+        Python::with_gil(|py| {
+            let _ = self.bar.call_method1(py, "update", (1,));
+        });
+    }
+
+    fn close(self, py: Python<'_>) -> PyResult<()> {
+        self.bar.call_method0(py, "close").map(|_| ())
     }
 }

@@ -193,3 +193,68 @@ def test_to_pandas_keeps_every_column_and_its_units(first_flight, run):
     table = run.to_pandas()
     assert list(table.columns) == run.columns
     assert table["outcome"].tolist() == run["outcome"].tolist()
+
+
+@pytest.mark.parametrize("kind,panels", [("altitude_speed", 2), ("trajectory", 3), ("stability", 3), ("drag", 1)])
+def test_matplotlib_draws_each_plot_from_the_flights_own_columns(first_flight, kind, panels, tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    path = tmp_path / f"{kind}.png"
+    figure = first_flight.plot(kind, path, backend="matplotlib")
+    assert len(figure.axes) == panels
+    assert path.read_bytes().startswith(b"\x89PNG")
+    first = figure.axes[0].lines
+    if kind == "altitude_speed":
+        line = [line for line in first if line.get_label() == "height"][0]
+        assert (line.get_xdata() == first_flight["time_s"]).all()
+        assert (line.get_ydata() == first_flight["height_above_ground_m"]).all()
+        # The events are marked: a line an event besides the data's.
+        assert len(first) == 1 + len(first_flight.events)
+    if kind == "trajectory":
+        assert (first[0].get_ydata() == first_flight["position_north_m"]).all()
+    import matplotlib.pyplot as plt
+
+    plt.close(figure)
+
+
+def test_matplotlib_draws_each_body_of_a_staged_flight():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from test_stages import booster_rocket, fly
+
+    flight = fly(booster_rocket())
+    figure = flight.plot("trajectory", backend="matplotlib")
+    assert [line.get_label() for line in figure.axes[0].lines] == ["sustainer", "booster"]
+    booster = flight.bodies[1]["series"]
+    assert (figure.axes[0].lines[1].get_xdata() == booster["position_east_m"]).all()
+
+
+def test_plot_backends_are_named_and_matplotlibs_absence_says_so(first_flight, monkeypatch):
+    with pytest.raises(hpr.HprError, match="a plot's backend is svg or matplotlib, got `png`"):
+        first_flight.plot("drag", backend="png")
+    assert first_flight.plot("drag", backend="svg").startswith("<svg")
+    monkeypatch.setitem(__import__("sys").modules, "matplotlib.pyplot", None)
+    with pytest.raises(ImportError, match=r"hpr-sim\[plot\]"):
+        first_flight.plot("drag", backend="matplotlib")
+
+
+def test_a_run_with_progress_shows_a_bar_and_flies_the_same_flights(capsys):
+    site = hpr.Environment(32.99, -106.97, 1400.0, wind_speed_m_s=5.0, wind_from_deg=270.0)
+    arguments = dict(runs=12, seed=5, wind_sd_fraction=0.2, mass_sd_fraction=0.03)
+    quiet = hpr.MonteCarlo(first_rocket(), site, 1.8, **arguments)
+    assert capsys.readouterr().err == ""
+    shown = hpr.MonteCarlo(first_rocket(), site, 1.8, progress=True, **arguments)
+    bar = capsys.readouterr().err
+    assert "hpr.MonteCarlo" in bar and "12/12" in bar and "flight" in bar, bar
+    assert [x.hex() for x in shown["apogee_m"]] == [x.hex() for x in quiet["apogee_m"]]
+
+
+def test_progress_needs_tqdm_and_a_whole_run(monkeypatch):
+    site = hpr.Environment(32.99, -106.97, 1400.0)
+    with pytest.raises(hpr.HprError, match="a slice"):
+        hpr.MonteCarlo(first_rocket(), site, 1.8, runs=4, flights=(0, 2), progress=True)
+    monkeypatch.setitem(__import__("sys").modules, "tqdm.auto", None)
+    with pytest.raises(ImportError, match=r"hpr-sim\[progress\]"):
+        hpr.MonteCarlo(first_rocket(), site, 1.8, runs=4, progress=True)

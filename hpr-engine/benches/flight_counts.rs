@@ -1,48 +1,44 @@
 //! Flies a chosen number of flights and nothing else, for an instruction count under callgrind
 //! (the machine's load does not move it): the difference between two counts, divided by the
 //! difference in flights, is the cost of one flight with the start-up taken out.
+//! `scripts/instructions-per-flight.sh` does that for the Performance chapter's cases.
 //!
-//!     cargo bench -p hpr-engine --bench flight_counts --no-run
-//!     valgrind --tool=callgrind target/release/deps/flight_counts-HASH calisto 11
+//!     flight_counts CASE N [terminal]
 //!
-//! `calisto N`: N full Calisto flights (rail to ground, both parachutes), summary kept only, as
-//! a Monte Carlo flies them; `calisto-recorded N`: the same with every row recorded;
-//! `mc N`: a Monte Carlo of N dispersed Calisto flights as `speed_ratio_mc.py` flies it, on one
-//! thread. A third argument `terminal` flies the descent at the terminal velocity
-//! (`DescentModel::Terminal`). Under `cargo bench` (no arguments of its own) it flies one of each.
+//! CASE is one of `support::Case`'s (`calisto`, `calisto-recorded`, `interval:S`, `main:A`,
+//! `tubes:K`), flown N times, or `mc`: a Monte Carlo of N dispersed Calisto flights as
+//! `validation/rocketpy/speed_ratio_mc.py` flies it, on one thread. `terminal` flies the descent
+//! at the terminal velocity (`DescentModel::Terminal`). Under `cargo bench` (no arguments of its
+//! own) it flies Calisto once.
 
 mod support;
 
-use hpr_engine::flight::{fly_summary, DescentModel, Flight, FlightOptions, RailExit};
+use hpr_engine::flight::{DescentModel, FlightOptions, RailExit};
 use hpr_engine::monte_carlo::{MonteCarlo, MonteCarloOptions};
 
 fn main() {
     hpr_models::link();
     let args: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with("--")).collect();
-    let what = args.first().map(String::as_str).unwrap_or("all");
+    let what = args.first().map(String::as_str).unwrap_or("calisto");
     let count: usize = args.get(1).and_then(|n| n.parse().ok()).unwrap_or(1);
-    let (rocket, environment, mut options) = support::calisto();
-    if args.get(2).map(String::as_str) == Some("terminal") {
-        options.descent = DescentModel::Terminal;
-    }
-    if matches!(what, "calisto" | "all") {
-        for _ in 0..count {
-            let flight = fly_summary(&rocket, &environment, 5.2, &options).expect("it flies");
-            std::hint::black_box(flight);
+    let terminal = args.get(2).map(String::as_str) == Some("terminal");
+    if what == "mc" {
+        let (rocket, environment, mut options) = support::calisto();
+        if terminal {
+            options.descent = DescentModel::Terminal;
         }
-    }
-    if matches!(what, "calisto-recorded" | "all") {
-        for _ in 0..count {
-            let flight = Flight::new(&rocket, &environment, 5.2, options.clone()).expect("it flies");
-            std::hint::black_box(flight);
-        }
-    }
-    if matches!(what, "mc" | "all") {
         let flight = FlightOptions { rail_exit: RailExit::AftGuide, ..options };
         let site = environment.with_constant_wind(5.0, 270.0).expect("the wind");
         let mc = MonteCarloOptions { runs: count, seed: 2026, dispersion: support::speed_ratio_dispersion(), flight };
         let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a pool");
         let run = pool.install(|| MonteCarlo::run(&rocket, &site, 5.2, &mc)).expect("the run flies");
         std::hint::black_box(run);
+        return;
+    }
+    let case = support::Case::named(what, terminal).unwrap_or_else(|| panic!("no case `{what}`"));
+    // What the flight is, for the script's slopes (both counts it takes include this alike).
+    println!("landing_s {:.1} rows {}", case.fly(), case.rows());
+    for _ in 0..count {
+        std::hint::black_box(case.fly());
     }
 }

@@ -11,7 +11,11 @@ use std::sync::Arc;
 use hpr_engine::environment::Environment;
 use hpr_engine::flight::{FlightOptions, RailExit};
 use hpr_engine::monte_carlo::Dispersion;
-use hpr_engine::rocket::{ParachuteOptions, Rocket};
+use hpr_engine::motor::Motor;
+use hpr_engine::rocket::{
+    CrossSection, FinOptions, MassOptions, MotorTubeOptions, NoseOptions, NoseShape, ParachuteOptions, Position,
+    Rocket, TubeOptions,
+};
 use hpr_models::drag::DragTable;
 
 const CALISTO: &str =
@@ -20,6 +24,12 @@ const CALM_REFERENCE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../validation
 
 /// Calisto with its two parachutes, its site and its flight options, as `validation` flies it.
 pub fn calisto() -> (Rocket, Environment, FlightOptions) {
+    calisto_with_main(10.0)
+}
+
+/// [`calisto`] with a main of drag area `main_cd_s_m2` (10 m² as validation flies it): a
+/// smaller one comes down sooner, a larger one later, the same flight to the main.
+pub fn calisto_with_main(main_cd_s_m2: f64) -> (Rocket, Environment, FlightOptions) {
     let mut rocket = Rocket::from_json(&std::fs::read_to_string(CALISTO).expect("the design")).expect("it reads");
     rocket
         .add_parachute(
@@ -31,7 +41,7 @@ pub fn calisto() -> (Rocket, Environment, FlightOptions) {
         .add_parachute(
             "main",
             ParachuteOptions {
-                cd_s_m2: Some(10.0),
+                cd_s_m2: Some(main_cd_s_m2),
                 trigger: "altitude".into(),
                 altitude_m: Some(801.25),
                 lag_s: 1.5,
@@ -75,5 +85,123 @@ pub fn speed_ratio_dispersion() -> Dispersion {
         heading_sd_deg: 2.0,
         deployment_lag_sd_s: 0.2,
         ..Dispersion::default()
+    }
+}
+
+/// The book's first rocket (`hpr_formats::example::rocket`) with its 0.9 m body tube built as
+/// `tubes` tubes end to end: the same airframe in more components (each a body part the
+/// aerodynamics and the mass properties go through).
+pub fn first_rocket_in_tubes(tubes: usize) -> Rocket {
+    let mut rocket = Rocket::new("My 54 mm rocket", 0.0563).expect("the rocket");
+    let nose = NoseOptions { wall_m: Some(0.0015), ..Default::default() };
+    rocket.add_nose(NoseShape::Ogive, 0.22, "abs", nose).expect("the nose");
+    let tube_m = 0.9 / tubes.max(1) as f64;
+    rocket.add_tube(tube_m, 0.00115, "kraft_phenolic", TubeOptions::default()).expect("a tube");
+    // The recovery bay in the first tube, where the one tube holds it; the motor tube and the
+    // fins at the last tube's aft end, where the one tube's are.
+    let bay = MassOptions {
+        position: Position::Top,
+        offset_m: 0.07,
+        name: Some("recovery bay".into()),
+        ..Default::default()
+    };
+    rocket.add_mass(0.2, bay).expect("the recovery bay");
+    for _ in 1..tubes {
+        rocket.add_tube(tube_m, 0.00115, "kraft_phenolic", TubeOptions::default()).expect("a tube");
+    }
+    let motor_tube = MotorTubeOptions { overhang_m: 0.005, ..Default::default() };
+    rocket.add_motor_tube(0.2, 0.029, 0.001, "kraft_phenolic", motor_tube).expect("the motor tube");
+    let fins = FinOptions {
+        cross_section: CrossSection::Rounded,
+        ..FinOptions::trapezoidal(0.1, 0.04, 0.045, 0.05, 0.003175, "birch_plywood")
+    };
+    rocket.add_fins(3, fins).expect("the fins");
+    let h54 = hpr_formats::catalog::find_motor("H54").expect("the H54");
+    rocket.set_motor(Motor::new(Arc::new(h54), Some(10.0)).expect("the motor")).expect("it mounts");
+    let chute = ParachuteOptions { diameter_m: Some(0.9), trigger: "motor_delay".into(), ..Default::default() };
+    rocket.add_parachute("parachute", chute).expect("the parachute");
+    rocket
+}
+
+/// The machine's load averages over 1, 5 and 15 minutes (`/proc/loadavg`), to print beside a
+/// time.
+pub fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|text| text.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "unknown".into())
+}
+
+/// One flight the cost benches fly again and again, by name: `calisto` (its summary alone, as a
+/// Monte Carlo flies it), `calisto-recorded` (every step's row), `interval:S` (Calisto recorded
+/// every S seconds), `main:A` (Calisto's summary with a main of A m²) and `tubes:K` (the first
+/// rocket in K body tubes, its summary, at its site).
+#[derive(Debug)]
+pub struct Case {
+    rocket: Rocket,
+    environment: Environment,
+    rail_length_m: f64,
+    options: FlightOptions,
+    recorded: bool,
+}
+
+impl Case {
+    /// The case `name`, its descent flown at the terminal velocity when `terminal`.
+    pub fn named(name: &str, terminal: bool) -> Option<Case> {
+        let (kind, value) = name.split_once(':').unwrap_or((name, ""));
+        let number = value.parse::<f64>().ok();
+        let (rocket, environment, rail_length_m, mut options, recorded) = match kind {
+            "calisto" | "calisto-recorded" => {
+                let (rocket, environment, options) = calisto();
+                (rocket, environment, 5.2, options, kind == "calisto-recorded")
+            }
+            "interval" => {
+                let (rocket, environment, options) = calisto();
+                (rocket, environment, 5.2, FlightOptions { interval_s: Some(number?), ..options }, true)
+            }
+            "main" => {
+                let (rocket, environment, options) = calisto_with_main(number?);
+                (rocket, environment, 5.2, options, false)
+            }
+            "tubes" => {
+                let site = hpr_formats::example::environment().expect("the example's site");
+                let rocket = first_rocket_in_tubes(number? as usize);
+                (rocket, site, hpr_formats::example::RAIL_LENGTH_M, hpr_formats::example::flight_options(), false)
+            }
+            _ => return None,
+        };
+        if terminal {
+            options.descent = hpr_engine::flight::DescentModel::Terminal;
+        }
+        Some(Case { rocket, environment, rail_length_m, options, recorded })
+    }
+
+    /// Flies it once; returns the landing time, s.
+    pub fn fly(&self) -> f64 {
+        if self.recorded {
+            let flight = hpr_engine::flight::Flight::new(
+                &self.rocket,
+                &self.environment,
+                self.rail_length_m,
+                self.options.clone(),
+            )
+            .expect("it flies");
+            flight.landing().time_s
+        } else {
+            hpr_engine::flight::fly_summary(&self.rocket, &self.environment, self.rail_length_m, &self.options)
+                .expect("it flies")
+                .landing
+                .time_s
+        }
+    }
+
+    /// The recording's rows of one flight (0 for a summary).
+    pub fn rows(&self) -> usize {
+        if !self.recorded {
+            return 0;
+        }
+        hpr_engine::flight::Flight::new(&self.rocket, &self.environment, self.rail_length_m, self.options.clone())
+            .expect("it flies")
+            .recording()
+            .len()
     }
 }

@@ -109,3 +109,28 @@ fn the_sensitivity_table_names_each_scattered_input_on_the_bundled_rocket_and_ca
     let share = json["sensitivity"]["outcomes"][0]["inputs"][0]["variance_share"].as_f64().unwrap();
     assert!(share > 0.9, "{share}");
 }
+
+#[test]
+fn the_descent_flown_at_the_terminal_velocity_lands_where_the_integrated_one_does() {
+    let landing = |descent: &str| {
+        let output = hpr(&["sim", "--descent", descent, "--json"]);
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+        let landing = &json["summary"]["landing"];
+        (
+            landing["east_m"].as_f64().unwrap(),
+            landing["north_m"].as_f64().unwrap(),
+            landing["distance_m"].as_f64().unwrap(),
+        )
+    };
+    let (east, north, distance) = landing("integrated");
+    let (east_t, north_t, _) = landing("terminal");
+    let apart_m = (east - east_t).hypot(north - north_t);
+    assert!(apart_m < 0.005 * distance, "{apart_m} m apart of a {distance} m drift");
+    let output = hpr(&["mc", "--runs", "3", "--descent", "terminal", "--wind-sd", "0.2"]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let output = hpr(&["sim", "--descent", "fast"]);
+    assert!(!output.status.success());
+    let error = String::from_utf8_lossy(&output.stderr);
+    assert!(error.contains("--descent must be `integrated` or `terminal`, got `fast`"), "{error}");
+}

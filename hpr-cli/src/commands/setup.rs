@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use hpr_api::{Drag, HprError, ModelKind, Result};
 use hpr_engine::environment::Environment;
-use hpr_engine::flight::FlightOptions;
+use hpr_engine::flight::{DescentModel, FlightOptions};
 use hpr_engine::rocket::Rocket;
 use hpr_formats::example;
 use hpr_formats::from_file::{motor_from_name_or_file, rocket_from_file, FromFileOptions};
@@ -88,6 +88,11 @@ pub struct SetupArgs {
     /// The drag table's power-on curve, flown while a motor burns (needs --drag-csv).
     #[arg(long = "drag-csv-on")]
     pub drag_csv_on: Option<PathBuf>,
+    /// How the descent under canopy is flown: `integrated` (its drag and gravity as they are) or
+    /// `terminal` (at the terminal velocity once the canopies hold the rocket there: a tenth of
+    /// the descent's steps; the book's Recovery chapter measures its landing).
+    #[arg(long, value_name = "integrated|terminal", default_value = "integrated")]
+    pub descent: String,
 }
 
 /// A design ready to fly.
@@ -196,6 +201,7 @@ impl SetupArgs {
                 inclination_deg: pick(self.inclination, launch.inclination_deg, defaults.inclination_deg),
                 heading_deg: pick(self.heading, launch.heading_deg, defaults.heading_deg),
                 drag,
+                descent: descent_model(&self.descent)?,
                 ..FlightOptions::default()
             },
             notes,
@@ -217,6 +223,15 @@ impl SetupArgs {
             table = table.with_power_on(on.power_off().rows())?;
         }
         Ok(Some(Arc::new(table)))
+    }
+}
+
+/// The descent model `--descent` names.
+fn descent_model(name: &str) -> Result<DescentModel> {
+    match name {
+        "integrated" => Ok(DescentModel::Integrated),
+        "terminal" => Ok(DescentModel::Terminal),
+        other => Err(HprError::invalid(format!("--descent must be `integrated` or `terminal`, got `{other}`"))),
     }
 }
 

@@ -5,6 +5,7 @@ use std::sync::Arc;
 use hpr_api::Drag;
 use hpr_api::HprError;
 use hpr_engine::flight::{Flight, FlightOptions, JetDamping, MomentReference, RailExit, COLUMNS};
+use hpr_formats::flight_log::compare;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
@@ -21,6 +22,7 @@ use crate::drag_table::PyDragTable;
 use crate::environment::PyEnvironment;
 use crate::errors::{hpr_error, IntoPyResult};
 use crate::exports::{data_frame, text_to, write_text};
+use crate::flight_log::{comparison_dict, PyFlightLog};
 use crate::json_value::serialized_to_python;
 use crate::pickling::reduce_to;
 use crate::rocket::PyRocket;
@@ -101,6 +103,25 @@ impl PyFlight {
             return Err(error);
         }
         Ok(Self { inner: result.py()? })
+    }
+
+    /// The flight against a flight log, both timed from where each first passes 10 m, over the
+    /// log's ascent.
+    ///
+    /// Args:
+    ///     log: the ``hpr.FlightLog``.
+    ///
+    /// Returns:
+    ///     A dictionary: ``apogee_error_m`` (the flight's apogee less the log's, m),
+    ///     ``apogee_error_fraction`` (the same over the log's), ``time_offset_s`` (the log's time
+    ///     at the flight's ignition, s), ``log_apogee_time_s`` (the log's time from that
+    ///     ignition to its apogee, s), ``altitude_rms_m`` (root mean square of the flight's
+    ///     altitude less the log's, m) and ``samples`` (the log samples compared).
+    ///
+    /// Raises:
+    ///     HprError: the log or the flight never passes 10 m.
+    fn compare<'py>(&self, py: Python<'py>, log: PyRef<'_, PyFlightLog>) -> PyResult<Bound<'py, PyDict>> {
+        comparison_dict(py, &compare(log.inner(), &self.inner).py()?)
     }
 
     /// The highest height of the centre of mass above the pad, m.

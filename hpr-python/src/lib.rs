@@ -12,6 +12,7 @@ mod environment;
 mod errors;
 mod exports;
 mod flight;
+mod flight_log;
 mod json_value;
 mod materials;
 mod monte_carlo;
@@ -32,11 +33,13 @@ fn _hpr(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(registry::models, m)?)?;
     m.add_function(wrap_pyfunction!(materials::materials, m)?)?;
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
+    m.add_function(wrap_pyfunction!(flight_log::fit_drag, m)?)?;
     m.add_class::<drag_table::PyDragTable>()?;
     m.add_class::<motor::PyMotor>()?;
     m.add_class::<environment::PyEnvironment>()?;
     m.add_class::<rocket::PyRocket>()?;
     m.add_class::<flight::PyFlight>()?;
+    m.add_class::<flight_log::PyFlightLog>()?;
     m.add_class::<monte_carlo::PyMonteCarlo>()?;
     Ok(())
 }

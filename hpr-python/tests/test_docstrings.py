@@ -7,7 +7,7 @@ import pytest
 
 import hpr
 
-CLASSES = [hpr.Environment, hpr.DragTable, hpr.Motor, hpr.Rocket, hpr.Flight]
+CLASSES = [hpr.Environment, hpr.DragTable, hpr.Motor, hpr.Rocket, hpr.Flight, hpr.FlightLog]
 
 
 def public_members(cls):
@@ -42,6 +42,6 @@ def test_each_argument_is_explained(cls):
 
 
 def test_the_functions_have_docstrings():
-    for function in [hpr.models, hpr.materials]:
+    for function in [hpr.models, hpr.materials, hpr.fit_drag]:
         assert inspect.getdoc(function)
     assert inspect.getdoc(hpr.HprError)

@@ -9,15 +9,16 @@
 //! base drag, only its fins); the body that drops tumbles as a point mass under the drag area
 //! of OpenRocket's tumbling model ([`crate::rocket::Rocket::tumbling_drag_area_m2`]) until its
 //! own parachutes open; before its apogee it coasts nose first under its own zero-lift drag, as
-//! a stable body would (OpenRocket flies it in 6-DOF and tumbles it after apogee). Each body's recording, events and summary run from the pad: the
-//! stack's part, then its own.
+//! a stable body would (OpenRocket flies it in 6-DOF and tumbles it after apogee). Each body's
+//! recording, events and summary run from the pad: the stack's part, then its own (the
+//! summary's extremes over every step and event of both parts, never over the rows).
 
 use hpr_api::{Result, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::events::{Event, EventKind};
 use super::integrator::StateVector;
-use super::metrics::{self, EnvelopeFlag, Summary};
+use super::metrics::{self, EnvelopeFlag, RowExtremes, Summary};
 use super::recording::Recording;
 use super::run::{self, CanopyState, Keep, Resume};
 use super::state::{self, POSITION, VELOCITY};
@@ -52,6 +53,8 @@ struct Flown {
     recording: Recording,
     events: Vec<Event>,
     envelope_flags: Vec<EnvelopeFlag>,
+    /// The summary's extremes over every step and event flown (not over the rows).
+    extremes: RowExtremes,
 }
 
 /// Flies every body of `staging` to the ground: the stack's top first, then each dropped
@@ -62,7 +65,12 @@ pub fn fly_staged(
     rail_length_m: f64,
     options: &FlightOptions,
 ) -> Result<Vec<Body>> {
-    let mut flown = Flown { recording: Recording::for_a_flight(), events: Vec::new(), envelope_flags: Vec::new() };
+    let mut flown = Flown {
+        recording: Recording::for_a_flight(),
+        events: Vec::new(),
+        envelope_flags: Vec::new(),
+        extremes: RowExtremes::default(),
+    };
     let mut resume: Option<Resume> = None;
     let mut dropped_bodies = Vec::new();
     for (index, segment) in staging.segments.iter().enumerate() {
@@ -78,6 +86,7 @@ pub fn fly_staged(
         flown.recording.extend(&outcome.recording);
         flown.events.extend(outcome.events.iter().copied());
         flown.envelope_flags.extend(outcome.envelope_flags.iter().cloned());
+        flown.extremes.join(&outcome.extremes);
         let Some(end) = outcome.end else {
             // The stack's top reached the ground.
             let mut notes = outcome.notes;
@@ -138,9 +147,11 @@ pub fn fly_staged(
             recording: flown.recording.clone(),
             events: flown.events.clone(),
             envelope_flags: flown.envelope_flags.clone(),
+            extremes: flown.extremes,
         };
         own.recording.extend(&fell.recording);
         own.events.extend(fell.events.iter().copied());
+        own.extremes.join(&fell.extremes);
         let mut lost =
             body(&dropped.name, dropped.stages.start, Some(t), &own, fell.summary.landing.clone(), fell.notes);
         lost.envelope_flags = own.envelope_flags;
@@ -151,7 +162,7 @@ pub fn fly_staged(
     Err(hpr_api::HprError::Integration("a staged flight's last segment stopped in the air".into()))
 }
 
-/// A body's record from its rows and events.
+/// A body's record from its rows, events and extremes.
 fn body(
     name: &str,
     stage: usize,
@@ -161,7 +172,7 @@ fn body(
     notes: Vec<String>,
 ) -> Body {
     landing.body = Some(name.to_string());
-    let summary = metrics::summarise(&flown.recording, &flown.events, landing);
+    let summary = metrics::summary_of(&flown.extremes, &flown.events, landing);
     Body {
         name: name.to_string(),
         stage,

@@ -148,18 +148,18 @@ pub fn first_event(events: &[Event], kind: EventKind) -> Option<&Event> {
 }
 
 // The columns the metrics read, by index (see `recording::column_at`).
-const TIME_S: usize = column_at("time_s");
+pub(super) const TIME_S: usize = column_at("time_s");
 const POSITION_EAST_M: usize = column_at("position_east_m");
 const POSITION_NORTH_M: usize = column_at("position_north_m");
 const HEIGHT_M: usize = column_at("height_above_ground_m");
 const ALTITUDE_M: usize = column_at("altitude_m");
-const SPEED_M_S: usize = column_at("speed_m_s");
-const MACH: usize = column_at("mach");
+pub(super) const SPEED_M_S: usize = column_at("speed_m_s");
+pub(super) const MACH: usize = column_at("mach");
 const ALPHA_RAD: usize = column_at("angle_of_attack_rad");
-const DYNAMIC_PRESSURE_PA: usize = column_at("dynamic_pressure_pa");
+pub(super) const DYNAMIC_PRESSURE_PA: usize = column_at("dynamic_pressure_pa");
 const THRUST_N: usize = column_at("thrust_n");
 const STATIC_MARGIN_CAL: usize = column_at("static_margin_cal");
-const ACCELERATION_M_S2: usize = column_at("acceleration_m_s2");
+pub(super) const ACCELERATION_M_S2: usize = column_at("acceleration_m_s2");
 
 fn value(sample: &Sample, index: usize) -> f64 {
     sample.0[index]
@@ -176,8 +176,8 @@ fn max_row(recording: &Recording, index: usize, keep: impl Fn(&Sample) -> bool) 
     )
 }
 
-/// The summary's extremes over the recording's rows, gathered a row at a time, so a flight
-/// that keeps no recording (a Monte Carlo's) finds the same numbers as one that does.
+/// The summary's extremes over the flight's points, gathered a point at a time (see
+/// `extremes::FlightExtremes`, which chooses the points).
 #[derive(Debug, Clone, Copy)]
 pub struct RowExtremes {
     /// The largest speed and its row's time.
@@ -213,6 +213,39 @@ fn raise(best: &mut Option<f64>, value: f64) -> bool {
 }
 
 impl RowExtremes {
+    /// The largest value so far of column `index`, if it is one the summary gives.
+    pub fn best(&self, index: usize) -> Option<f64> {
+        match index {
+            SPEED_M_S => self.max_speed.map(|(_, v)| v),
+            MACH => self.max_mach,
+            ACCELERATION_M_S2 => self.max_acceleration,
+            DYNAMIC_PRESSURE_PA => self.max_dynamic_pressure,
+            _ => None,
+        }
+    }
+
+    /// These extremes joined by `later`'s, gathered over a later part of the same flight (a
+    /// body's own flight after the stack's): the first of equal maxima stays.
+    pub fn join(&mut self, later: &RowExtremes) {
+        if let Some((time_s, speed)) = later.max_speed {
+            let mut best_speed = self.max_speed.map(|(_, v)| v);
+            if raise(&mut best_speed, speed) {
+                self.max_speed = Some((time_s, speed));
+            }
+        }
+        for (best, value) in [
+            (&mut self.max_mach, later.max_mach),
+            (&mut self.max_acceleration, later.max_acceleration),
+            (&mut self.max_acceleration_power_on, later.max_acceleration_power_on),
+            (&mut self.max_dynamic_pressure, later.max_dynamic_pressure),
+        ] {
+            if let Some(value) = value {
+                raise(best, value);
+            }
+        }
+        self.min_margin_under_power = self.min_margin_under_power.min(later.min_margin_under_power);
+    }
+
     /// Takes in the next row; `under_power` when its time is at or before the burnout's.
     pub fn add(&mut self, row: &Sample, under_power: bool) {
         let speed = value(row, SPEED_M_S);
@@ -234,17 +267,7 @@ impl RowExtremes {
     }
 }
 
-/// The summary from the recording, the events and the landing.
-pub fn summarise(recording: &Recording, events: &[Event], landing: Landing) -> Summary {
-    let burnout_time_s = first_event(events, EventKind::Burnout).map_or(f64::INFINITY, |e| e.sample.0[TIME_S]);
-    let mut extremes = RowExtremes::default();
-    for row in recording.rows() {
-        extremes.add(row, row.0[TIME_S] <= burnout_time_s);
-    }
-    summary_of(&extremes, events, landing)
-}
-
-/// The summary from the rows' extremes, the events and the landing.
+/// The summary from the flight's extremes, the events and the landing.
 pub fn summary_of(extremes: &RowExtremes, events: &[Event], landing: Landing) -> Summary {
     let nan = f64::NAN;
     let apogee = first_event(events, EventKind::Apogee).map(|e| e.sample);

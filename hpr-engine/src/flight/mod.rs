@@ -21,6 +21,7 @@
 mod bodies;
 mod dynamics;
 mod events;
+mod extremes;
 mod geodesy;
 pub mod integrator;
 pub(crate) mod json_read;

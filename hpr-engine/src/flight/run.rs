@@ -4,6 +4,7 @@ use hpr_api::{HprError, Result, Vector3};
 
 use super::dynamics::{angle_of_attack_rad, Dynamics, Evaluation, Phase};
 use super::events::{find_crossing, Event, EventKind};
+use super::extremes::{golden_section, FlightExtremes};
 use super::geodesy::offset_to_geodetic;
 use super::integrator::{
     attempt_step, Attempt, StateVector, Step, Tolerances, POSITION_LEN, STATE_LEN, TRANSLATION_LEN,
@@ -34,6 +35,9 @@ pub struct Outcome {
     pub envelope_flags: Vec<EnvelopeFlag>,
     pub notes: Vec<String>,
     pub recording: Recording,
+    /// The summary's extremes over this flight's own steps and events (a staged flight's
+    /// bodies join those of the segments each flew).
+    pub extremes: RowExtremes,
     /// Where it was when it stopped at its stop time (a separation), to go on from.
     pub end: Option<Resume>,
 }
@@ -76,8 +80,8 @@ pub struct Resume {
 pub enum Keep {
     /// Every row, and the envelope flags and notes made from them.
     Recording,
-    /// Only the summary's extremes, taken in row by row: the summary is the same bit for bit,
-    /// the recording, flags and notes are left empty, and a row's pitch and heading (which no
+    /// Only the summary: the same bit for bit (its extremes are the flight's, not the rows'),
+    /// the recording, flags and notes are left empty, and a point's pitch and heading (which no
     /// metric reads) and its static margin after burnout (outside an event) are not worked out.
     Summary,
 }
@@ -125,7 +129,7 @@ struct Run<'a> {
     apogee_seen: bool,
     keep: Keep,
     recording: Recording,
-    extremes: RowExtremes,
+    extremes: FlightExtremes,
     /// When the burnout event happened (rows after it are no longer under power).
     burnout_s: Option<f64>,
     events: Vec<Event>,
@@ -296,7 +300,7 @@ pub fn fly_from(
         keep,
         // A summary keeps no rows, and makes no room for them.
         recording: if keep == Keep::Recording { Recording::for_a_flight() } else { Recording::default() },
-        extremes: RowExtremes::default(),
+        extremes: FlightExtremes::default(),
         burnout_s: start.as_ref().and_then(|r| r.burnout_s),
         events: Vec::new(),
         margin_less: None,
@@ -311,10 +315,10 @@ pub fn fly_from(
             // an event on the pad.
             for (motor, time_s) in airframe.ignitions_s() {
                 if time_s <= liftoff_s {
-                    run.push_event(EventKind::Ignition, Some(motor), time_s, &y)?;
+                    run.push_event(EventKind::Ignition, Some(motor), time_s, &y, None)?;
                 }
             }
-            run.push_event(EventKind::Liftoff, None, liftoff_s, &y)?
+            run.push_event(EventKind::Liftoff, None, liftoff_s, &y, None)?
         }
         Some(resume) => run.resume(resume, &y)?,
     }
@@ -405,27 +409,47 @@ impl Run<'_> {
         self.burnout_s.is_none_or(|burnout_s| t <= burnout_s)
     }
 
-    /// A row, recorded or taken into the summary's extremes.
-    fn keep_row(&mut self, sample: Sample) {
-        match self.keep {
-            Keep::Recording => self.recording.push(sample),
-            Keep::Summary => {
-                // The recording's rows are in time order, so a row before the burnout event is
-                // at or before the burnout's time, as `metrics::summarise` asks of it.
-                let under_power = self.under_power(sample.0[0]);
-                self.extremes.add(&sample, under_power);
-            }
+    /// A row, recorded when the flight keeps its rows.
+    fn record(&mut self, sample: Sample) {
+        if self.keep == Keep::Recording {
+            self.recording.push(sample);
         }
+    }
+
+    /// A point of the flight (a step's end or an event, `reached_by` the step that ended there)
+    /// taken into the summary's extremes; where a column peaks between the points around the one
+    /// before, the steps there are searched for its largest value.
+    fn take_point(&mut self, sample: Sample, reached_by: Option<&Step>, boundary: bool) -> Result<()> {
+        let under_power = self.under_power(sample.0[0]);
+        let Some(bracket) = self.extremes.add_point(sample, under_power, reached_by, boundary) else {
+            return Ok(());
+        };
+        for (column, lo, hi) in bracket.searches() {
+            golden_section(lo, hi, |t| {
+                let mut y = bracket.state_at(t);
+                self.dynamics.settle_detached(t, &mut y)?;
+                let inside = self.sample_as(t, &y, false, false)?;
+                let under_power = self.under_power(t);
+                self.extremes.add_inside(&inside, under_power);
+                Ok(inside.value(column))
+            })?;
+        }
+        Ok(())
     }
 
     /// A recording row at `(t, y)`; `event` for an event's row.
     fn sample(&mut self, t: f64, y: &StateVector, event: bool) -> Result<Sample> {
+        self.sample_as(t, y, event, self.keep == Keep::Recording)
+    }
+
+    /// A row at `(t, y)`, with every column when `full` (else a row for the summary alone: no
+    /// pitch or heading, and a static margin only under power or at an event).
+    fn sample_as(&mut self, t: f64, y: &StateVector, event: bool, full: bool) -> Result<Sample> {
         let mut ev = match self.dynamics.last_evaluation_at(t, y) {
             Some(evaluation) => evaluation,
             None => self.dynamics.evaluate_detached(t, y)?,
         };
         ev.alpha_rad = angle_of_attack_rad(y, &ev);
-        let full = self.keep == Keep::Recording;
         // Under canopy the body's margin means nothing, and the row leaves it out.
         if self.dynamics.phase != Phase::Descent && (full || event || self.under_power(t)) {
             self.dynamics.static_stability(t, &mut ev)?;
@@ -480,9 +504,19 @@ impl Run<'_> {
         Ok(Sample(row))
     }
 
-    fn push_event(&mut self, kind: EventKind, index: Option<usize>, t: f64, y: &StateVector) -> Result<()> {
+    /// An event at `(t, y)`, `reached_by` the step cut there (none for a later event at the
+    /// same time).
+    fn push_event(
+        &mut self,
+        kind: EventKind,
+        index: Option<usize>,
+        t: f64,
+        y: &StateVector,
+        reached_by: Option<&Step>,
+    ) -> Result<()> {
         let sample = self.sample(t, y, true)?;
-        self.keep_row(sample);
+        self.record(sample);
+        self.take_point(sample, reached_by, true)?;
         self.events.push(Event { kind, index, time_s: t, sample });
         if kind == EventKind::Burnout && self.burnout_s.is_none() {
             self.burnout_s = Some(t);
@@ -490,34 +524,36 @@ impl Run<'_> {
         Ok(())
     }
 
-    /// Rows inside `step` up to `until_s`: the step's end (at every step) or the interval grid.
-    fn rows_in(&mut self, step: &Step, until_s: f64, step_end_row: bool) -> Result<()> {
-        match self.interval_s {
-            None => {
-                if step_end_row {
-                    let y = step.y1;
-                    let sample = self.sample(until_s, &y, false)?;
-                    self.keep_row(sample);
-                }
+    /// The interval grid's rows inside `step` up to `until_s`, when the flight records them.
+    fn grid_rows_in(&mut self, step: &Step, until_s: f64) -> Result<()> {
+        let Some(interval) = self.interval_s.filter(|_| self.keep == Keep::Recording) else {
+            return Ok(());
+        };
+        let mut k = (step.t0 / interval).floor() + 1.0;
+        loop {
+            let t = k * interval;
+            if t > until_s {
+                break;
             }
-            Some(interval) => {
-                let mut k = (step.t0 / interval).floor() + 1.0;
-                loop {
-                    let t = k * interval;
-                    if t > until_s {
-                        break;
-                    }
-                    if t > step.t0 {
-                        let mut y = step.interpolate(t);
-                        self.dynamics.settle_detached(t, &mut y)?;
-                        let sample = self.sample(t, &y, false)?;
-                        self.keep_row(sample);
-                    }
-                    k += 1.0;
-                }
+            if t > step.t0 {
+                let mut y = step.interpolate(t);
+                self.dynamics.settle_detached(t, &mut y)?;
+                let sample = self.sample(t, &y, false)?;
+                self.record(sample);
             }
+            k += 1.0;
         }
         Ok(())
+    }
+
+    /// The point at the end of `step`, at `t1`: a row too when rows are kept at every step.
+    fn step_end(&mut self, step: &Step, t1: f64, at_node: bool) -> Result<()> {
+        let row_too = self.interval_s.is_none() && self.keep == Keep::Recording;
+        let sample = self.sample_as(t1, &step.y1, false, row_too)?;
+        if row_too {
+            self.record(sample);
+        }
+        self.take_point(sample, Some(step), at_node)
     }
 
     /// The earliest event crossing inside `step`.
@@ -578,7 +614,7 @@ impl Run<'_> {
         let point_mass = resume.tumbling_drag_area_m2.is_some() || !self.dynamics.open_canopies.is_empty();
         self.dynamics.phase = if point_mass { Phase::Descent } else { Phase::Free };
         if let Some((kind, index)) = resume.event {
-            self.push_event(kind, index, resume.time_s, y)?;
+            self.push_event(kind, index, resume.time_s, y, None)?;
         }
         self.handle_nodes(resume.time_s, y)?;
         Ok(())
@@ -665,12 +701,12 @@ impl Run<'_> {
             };
             h = next_h;
             if let Some((te, crossing)) = self.earliest_crossing(&step) {
-                self.rows_in(&step, te, false)?;
+                self.grid_rows_in(&step, te)?;
                 y = step.interpolate(te);
                 normalise(&mut y);
                 self.dynamics.settle(te, &mut y)?;
                 t = te;
-                self.handle_crossing(crossing, t, &y)?;
+                self.handle_crossing(crossing, t, &y, &step)?;
                 f = self.evaluate(t, &y)?.1;
                 // The equations may have changed here: start again with a short step.
                 h = h.min(FIRST_STEP_S);
@@ -678,7 +714,8 @@ impl Run<'_> {
             }
             let t1 = if reaches_node { next_node } else { step.t1() };
             self.dynamics.settle(t1, &mut step.y1)?;
-            self.rows_in(&step, t1, true)?;
+            self.grid_rows_in(&step, t1)?;
+            self.step_end(&step, t1, reaches_node)?;
             y = step.y1;
             normalise(&mut y);
             t = t1;
@@ -699,16 +736,17 @@ impl Run<'_> {
         Ok(())
     }
 
-    fn handle_crossing(&mut self, crossing: Crossing, t: f64, y: &StateVector) -> Result<()> {
+    /// The event of `crossing` at `(t, y)`, inside `step`.
+    fn handle_crossing(&mut self, crossing: Crossing, t: f64, y: &StateVector, step: &Step) -> Result<()> {
         match crossing {
             Crossing::RailExit => {
-                self.push_event(EventKind::RailExit, None, t, y)?;
+                self.push_event(EventKind::RailExit, None, t, y, Some(step))?;
                 self.dynamics.phase = if self.dynamics.open_canopies.is_empty() { Phase::Free } else { Phase::Descent };
             }
             Crossing::Apogee => {
                 self.apogee_seen = true;
                 self.dynamics.coasting_nose_first = false;
-                self.push_event(EventKind::Apogee, None, t, y)?;
+                self.push_event(EventKind::Apogee, None, t, y, Some(step))?;
                 let height_m = y[2];
                 for index in 0..self.canopies.len() {
                     if self.canopies[index] != Canopy::Waiting {
@@ -722,25 +760,25 @@ impl Run<'_> {
                         _ => false,
                     };
                     if fires {
-                        self.fire(index, t, y)?;
+                        self.fire(index, t, y, None)?;
                     }
                 }
             }
-            Crossing::Altitude(index) => self.fire(index, t, y)?,
+            Crossing::Altitude(index) => self.fire(index, t, y, Some(step))?,
             Crossing::Ground => {
-                self.push_event(EventKind::GroundHit, None, t, y)?;
+                self.push_event(EventKind::GroundHit, None, t, y, Some(step))?;
                 self.ended = true;
             }
         }
         Ok(())
     }
 
-    fn fire(&mut self, index: usize, t: f64, y: &StateVector) -> Result<()> {
+    fn fire(&mut self, index: usize, t: f64, y: &StateVector, reached_by: Option<&Step>) -> Result<()> {
         if self.canopies[index] != Canopy::Waiting {
             return Ok(());
         }
         self.canopies[index] = Canopy::Fired;
-        self.push_event(EventKind::Trigger, Some(index), t, y)?;
+        self.push_event(EventKind::Trigger, Some(index), t, y, reached_by)?;
         let lag_s = self.airframe.parachutes()[index].lag_s;
         if lag_s > 0.0 {
             self.nodes.push((t + lag_s, Node::Open(index)));
@@ -767,7 +805,7 @@ impl Run<'_> {
         if self.dynamics.phase == Phase::Free {
             self.dynamics.phase = Phase::Descent;
         }
-        self.push_event(EventKind::Deployment, Some(index), t, y)
+        self.push_event(EventKind::Deployment, Some(index), t, y, None)
     }
 
     /// Everything scheduled at `t`, in the order it was scheduled; true when something other
@@ -796,10 +834,10 @@ impl Run<'_> {
             changed |= node != Node::Kink;
             match node {
                 Node::Kink => {}
-                Node::Burnout => self.push_event(EventKind::Burnout, None, t, y)?,
-                Node::Ignition(motor) => self.push_event(EventKind::Ignition, Some(motor), t, y)?,
+                Node::Burnout => self.push_event(EventKind::Burnout, None, t, y, None)?,
+                Node::Ignition(motor) => self.push_event(EventKind::Ignition, Some(motor), t, y, None)?,
                 Node::Stop => {}
-                Node::Fire(index) => self.fire(index, t, y)?,
+                Node::Fire(index) => self.fire(index, t, y, None)?,
                 Node::Open(index) => self.open(index, t, y)?,
             }
         }
@@ -807,8 +845,9 @@ impl Run<'_> {
 
     fn finish(self, environment: &Environment) -> Result<Outcome> {
         if self.end.is_some() {
-            // Stopped at a separation: the bodies' summaries are made from their whole rows.
-            let summary = metrics::summarise(&self.recording, &self.events, Landing::unreached());
+            // Stopped at a separation: the bodies' summaries join this part's extremes to theirs.
+            let extremes = *self.extremes.extremes();
+            let summary = metrics::summary_of(&extremes, &self.events, Landing::unreached());
             let envelope_flags = self.margin_less_flag().into_iter().collect();
             return Ok(Outcome {
                 summary,
@@ -816,6 +855,7 @@ impl Run<'_> {
                 envelope_flags,
                 notes: Vec::new(),
                 recording: self.recording,
+                extremes,
                 end: self.end,
             });
         }
@@ -838,14 +878,16 @@ impl Run<'_> {
             descent_rate_m_s: -get("velocity_up_m_s"),
             body: None,
         };
+        let extremes = *self.extremes.extremes();
+        let summary = metrics::summary_of(&extremes, &self.events, landing);
         if self.keep == Keep::Summary {
-            let summary = metrics::summary_of(&self.extremes, &self.events, landing);
             return Ok(Outcome {
                 summary,
                 events: self.events,
                 envelope_flags: Vec::new(),
                 notes: Vec::new(),
                 recording: self.recording,
+                extremes,
                 end: None,
             });
         }
@@ -864,8 +906,7 @@ impl Run<'_> {
             self.airframe.validated_alpha_limit_rad(),
         );
         envelope_flags.extend(self.margin_less_flag());
-        let summary = metrics::summarise(&self.recording, &self.events, landing);
-        Ok(Outcome { summary, events: self.events, envelope_flags, notes, recording: self.recording, end: None })
+        Ok(Outcome { summary, events: self.events, envelope_flags, notes, recording: self.recording, extremes, end: None })
     }
 
     /// The `unstable_without_margin` flag, when the flight raised it.

@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 use crate::aero::nose_pressure::NosePressure;
 use crate::airframe::{AeroQuery, Airframe, LiftingSurface};
 use crate::environment::Environment;
-use crate::flight::{column_index, Event, EventKind, Recording, Sample};
+use crate::flight::{Event, EventKind, Sample};
 use crate::rocket::{ComponentKind, Design, Profile};
 
 /// The book's Known issues chapter, from the repository's root. Every warning's `url` is this
@@ -559,35 +559,27 @@ pub fn for_flight(
     airframe: &dyn Airframe,
     environment: &Environment,
     own_drag: bool,
-    recording: &Recording,
+    max_mach_and_time_s: (f64, f64),
     events: &[Event],
 ) -> Result<Vec<IssueWarning>> {
     let parts = airframe.shape_parts();
     if parts.is_empty() {
         return Ok(Vec::new());
     }
-    let exposure = flight_exposure(airframe, environment, own_drag, recording, events)?;
+    let exposure = flight_exposure(airframe, environment, own_drag, max_mach_and_time_s, events)?;
     Ok(issue_warnings(&parts, &exposure))
 }
 
-/// What of a flown flight decides its issues: its highest Mach number and when (the first row
-/// at the highest, as the summary takes it), whether it flew its own drag, and its margin off
+/// What of a flown flight decides its issues: its highest Mach number and when (the summary's,
+/// `max_mach_and_time_s`), whether it flew its own drag, and its margin off
 /// the rail at zero angle of attack and at the angle it left at.
 pub fn flight_exposure(
     airframe: &dyn Airframe,
     environment: &Environment,
     own_drag: bool,
-    recording: &Recording,
+    (max_mach, max_mach_time_s): (f64, f64),
     events: &[Event],
 ) -> Result<FlightExposure> {
-    let column = |name: &str| column_index(name).unwrap_or(usize::MAX);
-    let (time, mach) = (column("time_s"), column("mach"));
-    let (max_mach, max_mach_time_s) = recording
-        .rows()
-        .iter()
-        .filter_map(|row| Some((*row.0.get(mach)?, *row.0.get(time)?)))
-        .filter(|(m, _)| m.is_finite())
-        .fold((f64::NAN, f64::NAN), |best, (m, t)| if best.0 >= m { best } else { (m, t) });
     let rail_exit_margin = match events.iter().find(|e| e.kind == EventKind::RailExit) {
         Some(event) => rail_exit_margin(airframe, environment, &event.sample)?,
         None => None,

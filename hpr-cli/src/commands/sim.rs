@@ -347,6 +347,20 @@ mod tests {
     }
 
     #[test]
+    fn the_recording_interval_moves_no_printed_extreme() {
+        // Issue 12, case 4: 185.1 and 159.8 m/s were printed with and without `--interval 10`.
+        let lines = |extra: &[&str]| -> Vec<String> {
+            let text = execute(&args(extra)).unwrap();
+            let wanted = ["top speed", "max acceleration", "max dyn. pressure"];
+            text.lines().filter(|line| wanted.iter().any(|w| line.starts_with(w))).map(str::to_string).collect()
+        };
+        let stepped = lines(&[]);
+        assert_eq!(stepped.len(), 3, "{stepped:?}");
+        assert_eq!(lines(&["--interval", "10"]), stepped);
+        assert_eq!(lines(&["--interval", "0.05"]), stepped);
+    }
+
+    #[test]
     fn a_drag_table_in_calm_air_meets_no_known_issue() {
         let path = std::env::temp_dir().join(format!("hpr-sim-issues-{}.csv", std::process::id()));
         std::fs::write(&path, "0.0,0.5\n2.0,0.5\n").unwrap();

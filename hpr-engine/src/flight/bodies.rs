@@ -58,13 +58,14 @@ struct Flown {
 }
 
 /// Flies every body of `staging` to the ground: the stack's top first, then each dropped
-/// body in the order it separated.
+/// body in the order it separated; with the stack's top's extremes (the known issues read its
+/// highest Mach number and when).
 pub fn fly_staged(
     staging: &Staging,
     environment: &Environment,
     rail_length_m: f64,
     options: &FlightOptions,
-) -> Result<Vec<Body>> {
+) -> Result<(Vec<Body>, RowExtremes)> {
     let mut flown = Flown {
         recording: Recording::for_a_flight(),
         events: Vec::new(),
@@ -97,7 +98,7 @@ pub fn fly_staged(
             top.envelope_flags.dedup_by(|a, b| a.flag == b.flag && a.time_s == b.time_s);
             let mut bodies = vec![top];
             bodies.append(&mut dropped_bodies);
-            return Ok(bodies);
+            return Ok((bodies, flown.extremes));
         };
         let (Some(next), Some(dropped)) = (staging.segments.get(index + 1), staging.dropped.get(index)) else {
             return Err(hpr_api::HprError::Integration(format!(

@@ -182,7 +182,8 @@ fn max_row(recording: &Recording, index: usize, keep: impl Fn(&Sample) -> bool) 
 pub struct RowExtremes {
     /// The largest speed and its row's time.
     max_speed: Option<(f64, f64)>,
-    max_mach: Option<f64>,
+    /// The largest Mach number and its row's time.
+    max_mach: Option<(f64, f64)>,
     max_acceleration: Option<f64>,
     max_acceleration_power_on: Option<f64>,
     max_dynamic_pressure: Option<f64>,
@@ -217,7 +218,7 @@ impl RowExtremes {
     pub fn best(&self, index: usize) -> Option<f64> {
         match index {
             SPEED_M_S => self.max_speed.map(|(_, v)| v),
-            MACH => self.max_mach,
+            MACH => self.max_mach.map(|(_, v)| v),
             ACCELERATION_M_S2 => self.max_acceleration,
             DYNAMIC_PRESSURE_PA => self.max_dynamic_pressure,
             _ => None,
@@ -227,14 +228,15 @@ impl RowExtremes {
     /// These extremes joined by `later`'s, gathered over a later part of the same flight (a
     /// body's own flight after the stack's): the first of equal maxima stays.
     pub fn join(&mut self, later: &RowExtremes) {
-        if let Some((time_s, speed)) = later.max_speed {
-            let mut best_speed = self.max_speed.map(|(_, v)| v);
-            if raise(&mut best_speed, speed) {
-                self.max_speed = Some((time_s, speed));
+        for (best, value) in [(&mut self.max_speed, later.max_speed), (&mut self.max_mach, later.max_mach)] {
+            if let Some((time_s, value)) = value {
+                let mut best_value = best.map(|(_, v)| v);
+                if raise(&mut best_value, value) {
+                    *best = Some((time_s, value));
+                }
             }
         }
         for (best, value) in [
-            (&mut self.max_mach, later.max_mach),
             (&mut self.max_acceleration, later.max_acceleration),
             (&mut self.max_acceleration_power_on, later.max_acceleration_power_on),
             (&mut self.max_dynamic_pressure, later.max_dynamic_pressure),
@@ -246,6 +248,11 @@ impl RowExtremes {
         self.min_margin_under_power = self.min_margin_under_power.min(later.min_margin_under_power);
     }
 
+    /// The largest Mach number and when, s (NaN for both before any row).
+    pub fn max_mach_and_time_s(&self) -> (f64, f64) {
+        self.max_mach.map_or((f64::NAN, f64::NAN), |(t, v)| (v, t))
+    }
+
     /// Takes in the next row; `under_power` when its time is at or before the burnout's.
     pub fn add(&mut self, row: &Sample, under_power: bool) {
         let speed = value(row, SPEED_M_S);
@@ -253,7 +260,11 @@ impl RowExtremes {
         if raise(&mut best_speed, speed) {
             self.max_speed = Some((value(row, TIME_S), speed));
         }
-        raise(&mut self.max_mach, value(row, MACH));
+        let mach = value(row, MACH);
+        let mut best_mach = self.max_mach.map(|(_, v)| v);
+        if raise(&mut best_mach, mach) {
+            self.max_mach = Some((value(row, TIME_S), mach));
+        }
         let acceleration = value(row, ACCELERATION_M_S2);
         raise(&mut self.max_acceleration, acceleration);
         if value(row, THRUST_N) > 0.0 {
@@ -283,7 +294,7 @@ pub fn summary_of(extremes: &RowExtremes, events: &[Event], landing: Landing) ->
         apogee_north_m: get(apogee, POSITION_NORTH_M),
         max_speed_m_s: extremes.max_speed.map_or(nan, |(_, v)| v),
         max_speed_time_s: extremes.max_speed.map_or(nan, |(t, _)| t),
-        max_mach: extremes.max_mach.unwrap_or(nan),
+        max_mach: extremes.max_mach.map_or(nan, |(_, v)| v),
         max_acceleration_m_s2: extremes.max_acceleration.unwrap_or(nan),
         max_acceleration_power_on_m_s2: extremes.max_acceleration_power_on.unwrap_or(nan),
         max_dynamic_pressure_pa: extremes.max_dynamic_pressure.unwrap_or(nan),

@@ -146,7 +146,7 @@ pub fn fly_summary(
 ) -> Result<Summary> {
     check_options(rail_length_m, options)?;
     if let Some(staging) = airframe.staging()? {
-        let mut bodies = bodies::fly_staged(&staging, environment, rail_length_m, options)?;
+        let (mut bodies, _) = bodies::fly_staged(&staging, environment, rail_length_m, options)?;
         return Ok(bodies.swap_remove(0).summary);
     }
     Ok(run::fly(airframe, environment, rail_length_m, options, run::Keep::Summary)?.summary)
@@ -198,7 +198,7 @@ impl Flight {
             airframe,
             environment,
             options.drag.is_none(),
-            &outcome.recording,
+            outcome.extremes.max_mach_and_time_s(),
             &outcome.events,
         )?;
         Ok(Self {
@@ -225,13 +225,18 @@ impl Flight {
         rail_length_m: f64,
         options: FlightOptions,
     ) -> Result<Self> {
-        let bodies = bodies::fly_staged(staging, environment, rail_length_m, &options)?;
+        let (bodies, top_extremes) = bodies::fly_staged(staging, environment, rail_length_m, &options)?;
         let top = &bodies[0];
         let sustainer = staging.segments.last().map(|s| &s.rocket).ok_or_else(|| {
             HprError::Integration("a staged flight needs a stack to fly, and its plan has none".into())
         })?;
-        let issue_warnings =
-            known_issues::for_flight(sustainer, environment, options.drag.is_none(), &top.recording, &top.events)?;
+        let issue_warnings = known_issues::for_flight(
+            sustainer,
+            environment,
+            options.drag.is_none(),
+            top_extremes.max_mach_and_time_s(),
+            &top.events,
+        )?;
         Ok(Self {
             hpr_version: env!("CARGO_PKG_VERSION").into(),
             site: environment.site(),

@@ -29,6 +29,7 @@ mod metrics;
 mod model_cache;
 mod recording;
 mod run;
+mod schedule;
 mod state;
 mod terminal_descent;
 

@@ -11,6 +11,7 @@ use super::integrator::{
 };
 use super::metrics::{self, EnvelopeFlag, Landing, RowExtremes, Summary};
 use super::recording::{Recording, Sample, COLUMN_COUNT};
+use super::schedule::Schedule;
 use super::state::{self, QUATERNION};
 use super::{FlightOptions, RailExit};
 use crate::airframe::{Airframe, Trigger};
@@ -125,7 +126,7 @@ struct Run<'a> {
     rail_axis: Vector3,
     exit_travel_m: f64,
     canopies: Vec<Canopy>,
-    nodes: Vec<(f64, Node)>,
+    nodes: Schedule<Node>,
     apogee_seen: bool,
     keep: Keep,
     recording: Recording,
@@ -295,7 +296,7 @@ pub fn fly_from(
         rail_axis,
         exit_travel_m,
         canopies: vec![Canopy::Waiting; airframe.parachutes().len()],
-        nodes,
+        nodes: Schedule::new(nodes),
         apogee_seen: start.as_ref().is_some_and(|r| r.apogee_seen),
         keep,
         // A summary keeps no rows, and makes no room for them.
@@ -623,8 +624,7 @@ impl Run<'_> {
     /// Each parachute's state, to hand on at a separation.
     fn canopy_states(&self) -> Vec<CanopyState> {
         let open_since = |index: usize| self.dynamics.open_canopies.iter().find(|(i, _)| *i == index).map(|(_, t)| *t);
-        let opens_at =
-            |index: usize| self.nodes.iter().find(|(_, n)| *n == Node::Open(index)).map_or(f64::INFINITY, |(t, _)| *t);
+        let opens_at = |index: usize| self.nodes.time_of(|n| *n == Node::Open(index)).unwrap_or(f64::INFINITY);
         (0..self.canopies.len())
             .map(|index| match self.canopies[index] {
                 Canopy::Waiting => CanopyState::Waiting,
@@ -648,7 +648,7 @@ impl Run<'_> {
                     self.max_time_s
                 )));
             }
-            let next_node = self.nodes.iter().map(|n| n.0).filter(|&n| n > t).fold(f64::INFINITY, f64::min);
+            let next_node = self.nodes.next_after(t);
             let mut h_try = h.min(MAX_STEP_S);
             let reaches_node = t + h_try >= next_node;
             if reaches_node {
@@ -781,7 +781,7 @@ impl Run<'_> {
         self.push_event(EventKind::Trigger, Some(index), t, y, reached_by)?;
         let lag_s = self.airframe.parachutes()[index].lag_s;
         if lag_s > 0.0 {
-            self.nodes.push((t + lag_s, Node::Open(index)));
+            self.nodes.push(t + lag_s, Node::Open(index));
             Ok(())
         } else {
             self.open(index, t, y)
@@ -813,7 +813,7 @@ impl Run<'_> {
     fn handle_nodes(&mut self, t: f64, y: &StateVector) -> Result<bool> {
         let mut changed = false;
         // A stop comes before anything else due then: the bodies it splits into handle that.
-        if self.nodes.iter().any(|n| n.1 == Node::Stop && n.0 <= t) {
+        if self.nodes.due_any(t, |n| *n == Node::Stop) {
             self.ended = true;
             self.end = Some(Resume {
                 time_s: t,
@@ -827,10 +827,9 @@ impl Run<'_> {
             return Ok(true);
         }
         loop {
-            let Some(position) = self.nodes.iter().position(|n| n.0 <= t) else {
+            let Some(node) = self.nodes.take_due(t) else {
                 return Ok(changed);
             };
-            let (_, node) = self.nodes.remove(position);
             changed |= node != Node::Kink;
             match node {
                 Node::Kink => {}
@@ -906,7 +905,15 @@ impl Run<'_> {
             self.airframe.validated_alpha_limit_rad(),
         );
         envelope_flags.extend(self.margin_less_flag());
-        Ok(Outcome { summary, events: self.events, envelope_flags, notes, recording: self.recording, extremes, end: None })
+        Ok(Outcome {
+            summary,
+            events: self.events,
+            envelope_flags,
+            notes,
+            recording: self.recording,
+            extremes,
+            end: None,
+        })
     }
 
     /// The `unstable_without_margin` flag, when the flight raised it.

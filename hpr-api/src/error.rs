@@ -10,7 +10,7 @@ pub enum HprError {
     #[error("{0}")]
     InvalidInput(String),
     /// A file (or text standing for one) that could not be read as its format.
-    #[error("{file} line {line}: {message}")]
+    #[error("{}", parse_message(file, *line, message))]
     Parse {
         /// The file's name, or a description such as `<text>`.
         file: String,
@@ -64,9 +64,36 @@ pub type Result<T, E = HprError> = std::result::Result<T, E>;
 /// number), so a message never ends in a stray space.
 fn with_unit(value: f64, unit: &str) -> String {
     if unit.is_empty() {
-        value.to_string()
+        readable_number(value)
     } else {
-        format!("{value} {unit}")
+        format!("{} {unit}", readable_number(value))
+    }
+}
+
+/// A parse error's text: the file, its line when one applies, and the message.
+fn parse_message(file: &str, line: usize, message: &str) -> String {
+    if line == 0 {
+        format!("{file}: {message}")
+    } else {
+        format!("{file} line {line}: {message}")
+    }
+}
+
+/// `value` as a message prints it: as Rust writes it (the shortest text that reads back to the
+/// same number) when that is short, and in scientific notation to six significant digits when
+/// it is very large or very small, so a message never carries a 309-digit number.
+pub fn readable_number(value: f64) -> String {
+    let magnitude = value.abs();
+    if value.is_finite() && value != 0.0 && !(1e-4..1e9).contains(&magnitude) {
+        let text = format!("{value:.5e}");
+        match text.split_once('e') {
+            Some((mantissa, exponent)) if mantissa.contains('.') => {
+                format!("{}e{exponent}", mantissa.trim_end_matches('0').trim_end_matches('.'))
+            }
+            _ => text,
+        }
+    } else {
+        value.to_string()
     }
 }
 
@@ -122,6 +149,26 @@ fn not_finite(name: &str, value: f64, unit: &str) -> HprError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_far_from_one_are_printed_short() {
+        assert_eq!(readable_number(1e300), "1e300");
+        assert_eq!(readable_number(-1.3553650254310291e21), "-1.35537e21");
+        assert_eq!(readable_number(2.5e-7), "2.5e-7");
+        assert_eq!(readable_number(123456.25), "123456.25");
+        assert_eq!(readable_number(0.1), "0.1");
+        assert_eq!(readable_number(f64::NEG_INFINITY), "-inf");
+        let error = require_positive("a length", -f64::MAX, "m").unwrap_err();
+        assert_eq!(error.to_string(), "a length must be a finite number above zero, got -1.79769e308 m");
+    }
+
+    #[test]
+    fn a_parse_error_with_no_line_names_none() {
+        let error = HprError::Parse { file: "a.hpr".into(), line: 0, message: "expected json".into() };
+        assert_eq!(error.to_string(), "a.hpr: expected json");
+        let error = HprError::Parse { file: "a.hpr".into(), line: 3, message: "expected json".into() };
+        assert_eq!(error.to_string(), "a.hpr line 3: expected json");
+    }
 
     #[test]
     fn a_unitless_value_ends_the_message_without_a_space() {

@@ -29,7 +29,7 @@ mod error;
 mod models;
 mod registry;
 
-pub use error::{require_finite, require_non_negative, require_positive, HprError, Result};
+pub use error::{readable_number, require_finite, require_non_negative, require_positive, HprError, Result};
 pub use models::*;
 pub use registry::*;
 

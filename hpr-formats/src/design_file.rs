@@ -21,6 +21,8 @@
 use std::io::{Cursor, Read, Write};
 
 use hpr_api::{HprError, Result};
+
+use crate::size_limit::{read_within, InputKind};
 use hpr_engine::rocket::Rocket;
 use serde::{Deserialize, Serialize};
 
@@ -141,6 +143,13 @@ pub fn write_hpr(design: &LoadedDesign, attachments: &[String]) -> Result<String
 pub(crate) fn read_hpr(text: &str, file: &str, attachment: &dyn Fn(&str) -> Option<String>) -> Result<LoadedDesign> {
     let value: serde_json::Value = serde_json::from_str(text)
         .map_err(|error| parse_error(file, error.line(), format!("expected json, found {error}")))?;
+    if !value.is_object() {
+        return Err(parse_error(
+            file,
+            1,
+            format!("expected a json object (an hpr design), found {}", json_kind(&value)),
+        ));
+    }
     let format = value.get("format").and_then(|f| f.as_str()).unwrap_or("");
     if format != HPR_FORMAT {
         return Err(parse_error(file, 1, format!("expected \"format\": \"{HPR_FORMAT}\", found \"{format}\"")));
@@ -222,11 +231,26 @@ pub fn write_hprz(design: &LoadedDesign) -> Result<Vec<u8>> {
     Ok(out.into_inner())
 }
 
+/// What kind of JSON value `value` is, for a message.
+fn json_kind(value: &serde_json::Value) -> &'static str {
+    match value {
+        serde_json::Value::Null => "null",
+        serde_json::Value::Bool(_) => "a boolean",
+        serde_json::Value::Number(_) => "a number",
+        serde_json::Value::String(_) => "a string",
+        serde_json::Value::Array(_) => "an array",
+        serde_json::Value::Object(_) => "an object",
+    }
+}
+
 /// Reads `.hprz` bytes.
 pub(crate) fn read_hprz(bytes: &[u8], file: &str) -> Result<LoadedDesign> {
     let mut archive = zip::ZipArchive::new(Cursor::new(bytes))
         .map_err(|error| parse_error(file, 0, format!("expected a zip archive, found {error}")))?;
     let mut entries: Vec<(String, String)> = Vec::new();
+    // The entries together may unpack to the limit, so neither a large entry nor many small
+    // ones fill memory.
+    let mut left_bytes = InputKind::ArchiveEntries.limit_bytes();
     for index in 0..archive.len() {
         let mut entry = archive
             .by_index(index)
@@ -235,12 +259,18 @@ pub(crate) fn read_hprz(bytes: &[u8], file: &str) -> Result<LoadedDesign> {
             continue;
         }
         let name = entry.name().to_string();
-        let mut text = String::new();
-        entry
-            .by_ref()
-            .take(256 * 1024 * 1024)
-            .read_to_string(&mut text)
-            .map_err(|error| parse_error(file, 0, format!("expected utf-8 text in {name}, found {error}")))?;
+        let bytes = read_within(entry.by_ref(), left_bytes, InputKind::ArchiveEntries, &format!("{file}:{name}"))?;
+        left_bytes -= bytes.len() as u64;
+        let text = String::from_utf8(bytes).map_err(|error| {
+            parse_error(
+                file,
+                0,
+                format!(
+                    "expected utf-8 text in {name}, found invalid bytes at offset {}",
+                    error.utf8_error().valid_up_to()
+                ),
+            )
+        })?;
         entries.push((name, text));
     }
     let design = entries

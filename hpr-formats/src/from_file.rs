@@ -59,7 +59,17 @@ impl DesignFormat {
 /// it holds `design.hpr` or is named so, else a `.ork`; JSON is `.hpr` when its format says so).
 pub fn detect_format(bytes: &[u8], file_name: &str) -> DesignFormat {
     let lower = file_name.to_ascii_lowercase();
-    let start = bytes.iter().position(|b| !b.is_ascii_whitespace()).map_or(&[][..], |i| &bytes[i..]);
+    let text = without_byte_order_mark(bytes);
+    let start = text.iter().position(|b| !b.is_ascii_whitespace()).map_or(&[][..], |i| &text[i..]);
+    let json_by_name = || {
+        if lower.ends_with(".hpr") {
+            Some(DesignFormat::Hpr)
+        } else if lower.ends_with(".json") {
+            Some(DesignFormat::RocketJson)
+        } else {
+            None
+        }
+    };
     if bytes.starts_with(b"PK") {
         let holds_hpr = bytes
             .windows(crate::design_file::HPRZ_DESIGN_ENTRY.len())
@@ -76,15 +86,27 @@ pub fn detect_format(bytes: &[u8], file_name: &str) -> DesignFormat {
         } else {
             DesignFormat::RocketJson
         }
+    } else if let Some(json) = json_by_name() {
+        // An empty `.hpr`, or one that is `null` or `[]`, is JSON that is no design, and its
+        // message says so in JSON's terms.
+        json
+    } else if start.starts_with(b"[") || start.starts_with(b"null") {
+        DesignFormat::RocketJson
     } else {
         DesignFormat::Ork
     }
 }
 
+/// `bytes` without a UTF-8 byte-order mark at the start (which JSON may not carry, and some
+/// editors write).
+fn without_byte_order_mark(bytes: &[u8]) -> &[u8] {
+    bytes.strip_prefix(&[0xEF, 0xBB, 0xBF]).unwrap_or(bytes)
+}
+
 /// Reads a design file (see the module's list).
 pub fn rocket_from_file(path: impl AsRef<Path>, options: &FromFileOptions) -> Result<LoadedDesign> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|error| HprError::io(path, &error))?;
+    let bytes = crate::size_limit::read_file(path, crate::size_limit::InputKind::Design)?;
     let name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
     rocket_from_bytes(&bytes, &name, options)
 }
@@ -96,11 +118,11 @@ pub fn rocket_from_bytes(bytes: &[u8], file_name: &str, options: &FromFileOption
         DesignFormat::Ork => return from_ork(&read_ork_bytes(bytes, file_name)?, options),
         DesignFormat::Hprz => read_hprz(bytes, file_name)?,
         DesignFormat::Hpr => {
-            let text = String::from_utf8_lossy(bytes);
+            let text = String::from_utf8_lossy(without_byte_order_mark(bytes));
             read_hpr(&text, file_name, &|_| None)?
         }
         DesignFormat::RocketJson => {
-            let text = String::from_utf8_lossy(bytes);
+            let text = String::from_utf8_lossy(without_byte_order_mark(bytes));
             let rocket = Rocket::from_json(&text).map_err(|error| match error {
                 HprError::Parse { line, message, .. } => HprError::Parse { file: file_name.to_string(), line, message },
                 other => other,

@@ -22,4 +22,5 @@ pub mod kml;
 pub mod motor_file;
 pub mod ork;
 pub mod rse;
+pub mod size_limit;
 pub mod weather;

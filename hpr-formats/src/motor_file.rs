@@ -55,7 +55,7 @@ pub fn read_motor_file(path: impl AsRef<Path>) -> Result<Vec<ThrustCurveMotor>> 
 /// Like [`read_motor_file`], with each motor's line and comments.
 pub fn read_motor_blocks(path: impl AsRef<Path>) -> Result<Vec<MotorBlock>> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|error| HprError::io(path, &error))?;
+    let bytes = crate::size_limit::read_file(path, crate::size_limit::InputKind::Motor)?;
     let file = path.file_name().map(|name| name.to_string_lossy().into_owned()).unwrap_or_default();
     parse_motor_bytes(&bytes, &file)
 }

@@ -99,7 +99,7 @@ fn hpr_and_hprz_round_trip_the_design() {
 fn a_broken_hpr_file_says_what_is_wrong() {
     let cases = [
         ("{\"format\": \"hpr\", \"version\": 2, \"rocket\": {}}", "x.hpr line 1: expected \"version\": 1, found 2"),
-        ("{\"format\": \"hpr\", \"version\": 1}", "x.hpr line 0: expected an hpr design, found missing field `rocket`"),
+        ("{\"format\": \"hpr\", \"version\": 1}", "x.hpr: expected an hpr design, found missing field `rocket`"),
     ];
     for (text, expected) in cases {
         let message = rocket_from_bytes(text.as_bytes(), "x.hpr", &with_recovery()).unwrap_err().to_string();

@@ -179,7 +179,7 @@ fn broken_files_get_clear_errors() {
             b"<openrocket version=\"1.4\"><rocket><subcomponents><stage><subcomponents>\n<bodytube><length>long</length></bodytube></subcomponents></stage></subcomponents></rocket></openrocket>",
             "x.ork line 2: expected a number in <length>, found \"long\"",
         ),
-        (b"PK\x03\x04garbage", "x.ork line 0: expected a zip archive (the file starts with PK), found"),
+        (b"PK\x03\x04garbage", "x.ork: expected a zip archive (the file starts with PK), found"),
     ];
     for (bytes, expected) in cases {
         let message = read_ork_bytes(bytes, "x.ork").unwrap_err().to_string();

@@ -53,7 +53,7 @@ fn rows(name: &str, value: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 2]>> {
 
 /// The rows of a RocketPy drag CSV file.
 fn csv_rows(path: &PathBuf) -> PyResult<Vec<[f64; 2]>> {
-    let text = std::fs::read_to_string(path).map_err(|error| HprError::io(path, &error)).py()?;
+    let text = hpr_formats::size_limit::read_text_file(path, hpr_formats::size_limit::InputKind::DragTable).py()?;
     read_drag_curve_csv(&text, &path.display().to_string()).py()
 }
 

@@ -15,6 +15,7 @@ use hpr_engine::flight::{DescentModel, FlightOptions};
 use hpr_engine::rocket::Rocket;
 use hpr_formats::example;
 use hpr_formats::from_file::{motor_from_name_or_file, rocket_from_file, FromFileOptions};
+use hpr_formats::size_limit::{read_text_file, InputKind};
 use hpr_formats::weather::read_profile;
 use hpr_models::drag::{ConstantDrag, DragTable};
 
@@ -215,7 +216,7 @@ impl SetupArgs {
             }
             return Ok(None);
         };
-        let read = |path: &PathBuf| std::fs::read_to_string(path).map_err(|error| HprError::io(path, &error));
+        let read = |path: &PathBuf| read_text_file(path, InputKind::DragTable);
         let name = |path: &PathBuf| path.display().to_string();
         let mut table = DragTable::from_rocketpy_csv(&read(power_off)?, &name(power_off))?;
         if let Some(power_on) = &self.drag_csv_on {

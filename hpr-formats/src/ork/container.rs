@@ -42,7 +42,7 @@ fn read_limited(reader: impl Read, file: &str, what: &str) -> Result<Vec<u8>> {
         return Err(HprError::Parse {
             file: file.to_string(),
             line: 0,
-            message: format!("expected a design of at most {MAX_XML_BYTES} bytes once unpacked, found more"),
+            message: format!("expected a design of at most {} MiB once unpacked, found more", MAX_XML_BYTES >> 20),
         });
     }
     Ok(bytes)
@@ -149,6 +149,9 @@ mod tests {
         writer.start_file("design.rkt", zip::write::SimpleFileOptions::default()).unwrap();
         writer.finish().unwrap();
         let error = unpack(zip_bytes.get_ref(), "x.ork").unwrap_err().to_string();
-        assert_eq!(error, "x.ork line 0: expected a zip entry ending in .ork, found design.rkt (a RockSim design, which hpr does not read)");
+        assert_eq!(
+            error,
+            "x.ork: expected a zip entry ending in .ork, found design.rkt (a RockSim design, which hpr does not read)"
+        );
     }
 }

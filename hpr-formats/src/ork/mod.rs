@@ -33,7 +33,7 @@ mod xml_tree;
 
 use std::path::Path;
 
-use hpr_api::{HprError, Result};
+use hpr_api::Result;
 
 pub use configuration::{all_motors_lit_at_launch, choose_configuration, configuration_label};
 pub use container::Container;
@@ -48,7 +48,7 @@ use xml_tree::XmlElement;
 /// Reads a `.ork` file from disk.
 pub fn read_ork_file(path: impl AsRef<Path>) -> Result<OrkDocument> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|error| HprError::io(path, &error))?;
+    let bytes = crate::size_limit::read_file(path, crate::size_limit::InputKind::Design)?;
     let name =
         path.file_name().map(|name| name.to_string_lossy().into_owned()).unwrap_or_else(|| path.display().to_string());
     read_ork_bytes(&bytes, &name)

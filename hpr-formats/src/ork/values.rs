@@ -1,10 +1,15 @@
 //! Reading single values out of the element tree: numbers, booleans, "auto" lengths, materials
 //! and placements, each failing with the file, line and element when the text is not a value.
 
-use hpr_api::{HprError, Result};
+use hpr_api::{readable_number as readable, HprError, Result};
 
 use super::document::{AutoLength, AxialMethod, AxialPlacement, MaterialKind, OrkMaterial};
 use super::xml_tree::XmlElement;
+
+/// The most instances of one part (fins in a set, lugs, buttons, rings, pods, shroud lines) a
+/// design may give: no rocket carries more of one part, and each instance of a lug, button,
+/// ring or pod is a part of the rocket hpr builds.
+pub const MAX_COUNT: u32 = 1000;
 
 /// The reader's state while it walks one file: the file's name and the notes it collects.
 #[derive(Debug)]
@@ -67,19 +72,26 @@ impl ReadContext {
         }
     }
 
-    /// A non-negative integer child such as a fin count.
+    /// A non-negative integer child such as a fin count, at most [`MAX_COUNT`].
     pub fn count(&self, parent: &XmlElement, name: &str) -> Result<Option<u32>> {
         match parent.child(name) {
             None => Ok(None),
             Some(child) => {
                 let value = self.parse_number(&child.text, name, child.line)?;
-                if value.is_finite() && value >= 0.0 && value.fract() == 0.0 && value <= f64::from(u32::MAX) {
-                    // The checks above make the conversion exact.
-                    Ok(Some(value as u32))
-                } else {
-                    Err(self
-                        .error(child.line, format!("expected a whole number zero or more in <{name}>, found {value}")))
+                if !(value.is_finite() && value >= 0.0 && value.fract() == 0.0) {
+                    return Err(self.error(
+                        child.line,
+                        format!("expected a whole number zero or more in <{name}>, found {}", readable(value)),
+                    ));
                 }
+                if value > f64::from(MAX_COUNT) {
+                    return Err(self.error(
+                        child.line,
+                        format!("expected at most {MAX_COUNT} in <{name}>, found {}", readable(value)),
+                    ));
+                }
+                // The checks above make the conversion exact.
+                Ok(Some(value as u32))
             }
         }
     }

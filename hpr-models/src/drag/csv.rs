@@ -140,8 +140,8 @@ mod tests {
     #[test]
     fn errors_name_the_file_and_the_line() {
         let message = |text: &str| read_drag_curve_csv(text, "drag.csv").unwrap_err().to_string();
-        assert_eq!(message(""), "drag.csv line 0: expected at least one `mach,cd` row, found none");
-        assert_eq!(message("mach,cd\n"), "drag.csv line 0: expected at least one `mach,cd` row, found none");
+        assert_eq!(message(""), "drag.csv: expected at least one `mach,cd` row, found none");
+        assert_eq!(message("mach,cd\n"), "drag.csv: expected at least one `mach,cd` row, found none");
         assert_eq!(
             message("0.1,0.5\n0.2,0.5,7\n"),
             "drag.csv line 2: expected two comma-separated columns (mach, cd), found 3: `0.2,0.5,7`"

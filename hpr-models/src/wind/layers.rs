@@ -264,7 +264,7 @@ mod tests {
         assert_eq!(wind, expected);
         let message =
             |text: &str| LayersWind::from_csv(text, "s.csv", HeightReference::Ground).unwrap_err().to_string();
-        assert_eq!(message(""), "s.csv line 0: expected at least one `height_m,speed_m_s,from_deg` row, found none");
+        assert_eq!(message(""), "s.csv: expected at least one `height_m,speed_m_s,from_deg` row, found none");
         assert_eq!(
             message("0,1,2\n5,1\n"),
             "s.csv line 2: expected three comma-separated columns (height_m, speed_m_s, from_deg), found 2: `5,1`"

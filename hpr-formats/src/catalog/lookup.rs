@@ -191,6 +191,11 @@ pub fn search(query: &str) -> Vec<&'static CatalogEntry> {
     if query.is_empty() {
         return all.iter().collect();
     }
+    // Names are compared by their letters and digits: a query of none (`ÿþ`, `--`) names no
+    // motor, where compared as empty text it would start every name.
+    if normalise_designation(query).is_empty() {
+        return Vec::new();
+    }
     // A class before a manufacturer: `E` is the E class, not Estes (whose code it also is).
     let upper = query.to_ascii_uppercase();
     let is_class =

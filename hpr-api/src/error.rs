@@ -153,7 +153,7 @@ mod tests {
     #[test]
     fn numbers_far_from_one_are_printed_short() {
         assert_eq!(readable_number(1e300), "1e300");
-        assert_eq!(readable_number(-1.3553650254310291e21), "-1.35537e21");
+        assert_eq!(readable_number(-1.355365025431029e21), "-1.35537e21");
         assert_eq!(readable_number(2.5e-7), "2.5e-7");
         assert_eq!(readable_number(123456.25), "123456.25");
         assert_eq!(readable_number(0.1), "0.1");

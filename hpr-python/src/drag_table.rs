@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use hpr_api::{Drag, HprError};
+use hpr_api::Drag;
 use hpr_models::drag::{read_drag_curve_csv, DragTable};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;

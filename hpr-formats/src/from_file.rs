@@ -227,6 +227,9 @@ fn from_ork(document: &OrkDocument, options: &FromFileOptions) -> Result<LoadedD
 pub fn write_design_file(path: impl AsRef<Path>, design: &LoadedDesign) -> Result<()> {
     let path = path.as_ref();
     let lower = path.to_string_lossy().to_ascii_lowercase();
+    check_faithful(design).map_err(|problem| {
+        HprError::invalid(format!("{}: the design cannot be written faithfully: {problem}", path.display()))
+    })?;
     let bytes = if lower.ends_with(".hprz") {
         crate::design_file::write_hprz(design)?
     } else if lower.ends_with(".hpr") {
@@ -240,6 +243,54 @@ pub fn write_design_file(path: impl AsRef<Path>, design: &LoadedDesign) -> Resul
         )));
     };
     std::fs::write(path, bytes).map_err(|error| HprError::io(path, &error))
+}
+
+/// Whether `design` written as `.hpr` reads back as itself: JSON has no NaN or infinity (they
+/// would be written as `null`, and read back as a default or not at all), so a design holding
+/// one is refused, naming the first value that does not come back.
+fn check_faithful(design: &LoadedDesign) -> std::result::Result<(), String> {
+    let written = crate::design_file::write_hpr(design, &[]).map_err(|error| error.to_string())?;
+    let back = crate::design_file::read_hpr(&written, "the written design", &|_| None)
+        .map_err(|error| format!("what it writes would not read back ({error})"))?;
+    let again = crate::design_file::write_hpr(&back, &[]).map_err(|error| error.to_string())?;
+    if again == written {
+        return Ok(());
+    }
+    let parse = |text: &str| serde_json::from_str::<serde_json::Value>(text).unwrap_or(serde_json::Value::Null);
+    let (first, second) = (parse(&written), parse(&again));
+    Err(match first_difference(&first, &second, String::new()) {
+        Some((at, serde_json::Value::Null)) => {
+            format!("`{at}` is not a finite number (NaN or infinity), which JSON cannot hold")
+        }
+        Some((at, value)) => format!("`{at}` ({value}) does not read back as itself"),
+        None => "it does not read back as itself".to_string(),
+    })
+}
+
+/// The first place (a dotted path) where `a` and `b` differ, with `a`'s value there.
+fn first_difference(a: &serde_json::Value, b: &serde_json::Value, at: String) -> Option<(String, serde_json::Value)> {
+    use serde_json::Value;
+    let join = |key: &str| if at.is_empty() { key.to_string() } else { format!("{at}.{key}") };
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            for (key, value) in x {
+                match y.get(key) {
+                    Some(other) => {
+                        if let Some(found) = first_difference(value, other, join(key)) {
+                            return Some(found);
+                        }
+                    }
+                    None => return Some((join(key), value.clone())),
+                }
+            }
+            y.keys().find(|key| !x.contains_key(*key)).map(|key| (join(key), Value::Null))
+        }
+        (Value::Array(x), Value::Array(y)) if x.len() == y.len() => {
+            x.iter().zip(y).enumerate().find_map(|(i, (p, q))| first_difference(p, q, join(&i.to_string())))
+        }
+        _ if a == b => None,
+        _ => Some((at, a.clone())),
+    }
 }
 
 /// The motor `--motor` names: a `.eng` or `.rse` file (its first motor), else a catalogue name.

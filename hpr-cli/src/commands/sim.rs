@@ -145,6 +145,16 @@ fn export(flight: &Flight, path: &Path) -> Result<()> {
     std::fs::write(path, text).map_err(|error| HprError::io(path, &error))
 }
 
+/// `value` to `decimals` places, or `none` when the flight has no such number (a burnout
+/// after the ground hit, a margin never worked out), so no NaN reaches the printed summary.
+fn fixed(value: f64, decimals: usize) -> String {
+    if value.is_finite() {
+        format!("{value:.decimals$}")
+    } else {
+        "none".to_string()
+    }
+}
+
 fn summary_text(
     rocket: &Rocket,
     environment: &Environment,
@@ -174,31 +184,49 @@ fn summary_text(
         if options.drag.is_some() { "; drag from the table given" } else { "" }
     );
     let _ = writeln!(out);
-    let _ = writeln!(out, "apogee            {:8.1} m      at {:.2} s", s.apogee_m, s.apogee_time_s);
-    let _ = writeln!(out, "top speed         {:8.1} m/s    Mach {:.2}", s.max_speed_m_s, s.max_mach);
-    let _ = writeln!(out, "rail exit         {:8.1} m/s    at {:.3} s", s.rail_exit_speed_m_s, s.rail_exit_time_s);
+    let _ = writeln!(out, "apogee            {:>8} m      at {} s", fixed(s.apogee_m, 1), fixed(s.apogee_time_s, 2));
+    let _ = writeln!(out, "top speed         {:>8} m/s    Mach {}", fixed(s.max_speed_m_s, 1), fixed(s.max_mach, 2));
     let _ = writeln!(
         out,
-        "burnout           {:8.1} m      {:.1} m/s at {:.2} s",
-        s.burnout_height_m, s.burnout_speed_m_s, s.burnout_time_s
+        "rail exit         {:>8} m/s    at {} s",
+        fixed(s.rail_exit_speed_m_s, 1),
+        fixed(s.rail_exit_time_s, 3)
     );
-    let _ = writeln!(out, "max acceleration  {:8.1} m/s²", s.max_acceleration_m_s2);
-    let _ = writeln!(out, "max dyn. pressure {:8.1} kPa", s.max_dynamic_pressure_pa / 1000.0);
+    if s.burnout_time_s.is_finite() {
+        let _ = writeln!(
+            out,
+            "burnout           {:>8} m      {} m/s at {} s",
+            fixed(s.burnout_height_m, 1),
+            fixed(s.burnout_speed_m_s, 1),
+            fixed(s.burnout_time_s, 2)
+        );
+    } else {
+        let _ = writeln!(out, "burnout               none      the motor still burned at the ground hit");
+    }
+    let _ = writeln!(out, "max acceleration  {:>8} m/s²", fixed(s.max_acceleration_m_s2, 1));
+    let _ = writeln!(out, "max dyn. pressure {:>8} kPa", fixed(s.max_dynamic_pressure_pa / 1000.0, 1));
     let _ = writeln!(
         out,
-        "static margin     {:8.2} cal    off the rail; {:.2} cal least under power",
-        s.static_margin_off_rail_cal, s.min_static_margin_under_power_cal
+        "static margin     {:>8} cal    off the rail; {} cal least under power",
+        fixed(s.static_margin_off_rail_cal, 2),
+        fixed(s.min_static_margin_under_power_cal, 2)
     );
     let l = &s.landing;
     let _ = writeln!(
         out,
-        "landing           {:8.0} m      from the pad ({:.0} m east, {:.0} m north) at {:.1} s",
-        l.distance_m, l.east_m, l.north_m, l.time_s
+        "landing           {:>8} m      from the pad ({} m east, {} m north) at {} s",
+        fixed(l.distance_m, 0),
+        fixed(l.east_m, 0),
+        fixed(l.north_m, 0),
+        fixed(l.time_s, 1)
     );
     let _ = writeln!(
         out,
-        "                  {:8.1} m/s    descending ({:.1} m/s with the drift), at {:.6}°, {:.6}°",
-        l.descent_rate_m_s, l.ground_hit_speed_m_s, l.latitude_deg, l.longitude_deg
+        "                  {:>8} m/s    descending ({} m/s with the drift), at {}°, {}°",
+        fixed(l.descent_rate_m_s, 1),
+        fixed(l.ground_hit_speed_m_s, 1),
+        fixed(l.latitude_deg, 6),
+        fixed(l.longitude_deg, 6)
     );
     let _ = writeln!(out, "\nevents");
     for event in flight.events() {

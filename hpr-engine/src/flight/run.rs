@@ -26,6 +26,8 @@ const FIRST_STEP_S: f64 = 1e-3;
 const RETRY_ABOVE_S: f64 = 1e-3;
 /// Event times are located to this, s.
 const EVENT_TOLERANCE_S: f64 = 1e-10;
+/// A thrust curve whose last point is above this is noted as ending before its thrust does, N.
+const ENDING_THRUST_NOTED_N: f64 = 1.0;
 /// The liftoff search's first scan step, s.
 const LIFTOFF_SCAN_S: f64 = 1e-3;
 
@@ -891,6 +893,21 @@ impl Run<'_> {
             });
         }
         let mut notes = Vec::new();
+        if self.burnout_s.is_none() {
+            notes.push(format!(
+                "the motor still burned at the ground hit (its thrust curve runs to {} s): the flight has no burnout, and no charge timed from it fired",
+                hpr_api::readable_number(self.airframe.burnout_time_s())
+            ));
+        }
+        // A RASP or RockSim curve ends at zero thrust; one that stops above it (a file cut short,
+        // or a test stand's record ended early) is flown as it stops, and said so.
+        let end_s = self.airframe.burnout_time_s();
+        let last_n = self.airframe.thrust_n(end_s - end_s * 1e-9)?;
+        if last_n > ENDING_THRUST_NOTED_N {
+            notes.push(format!(
+                "the thrust curve ends at {last_n:.1} N at {end_s:.3} s, not at zero: the thrust stops there at once (a motor file cut short ends so)"
+            ));
+        }
         if self.airframe.parachutes().is_empty() {
             notes.push(
                 "the rocket has no parachute: it falls unslowed, and its landing numbers mean little".to_string(),

@@ -155,12 +155,29 @@ fn place_motors(design: &Design, layout: &Layout) -> Result<Vec<CompiledMotor>> 
         .iter()
         .enumerate()
         .map(|(k, MountedMotor { mount, motor, nozzle_m, .. })| {
-            let mount_part = design.components.get(*mount);
-            let Some(ComponentKind::InnerTube(tube)) = mount_part.map(|c| &c.kind) else {
+            let Some(mount_part) = design.components.get(*mount) else {
+                return Err(HprError::invalid(format!(
+                    "motor {k} must be in a motor tube, got component {mount}, which does not exist (the rocket has {} components, 0 to {})",
+                    design.components.len(),
+                    design.components.len().saturating_sub(1)
+                )));
+            };
+            let ComponentKind::InnerTube(tube) = &mount_part.kind else {
                 return Err(HprError::invalid(format!(
                     "motor {k} must be in a motor tube, got component {mount}, which is not an inner tube"
                 )));
             };
+            // A mount flies its cluster_count of one motor: a second motor named for it would
+            // fly beside the first in a bore that holds one.
+            let sharing = design.motors.iter().filter(|other| other.mount == *mount).count();
+            if sharing > 1 {
+                return Err(HprError::invalid(format!(
+                    "motor {k} must have its motor tube to itself (a cluster is one motor with the mount's cluster_count), got {sharing} motors in component {mount}"
+                )));
+            }
+            if let Some(delay_s) = motor.delay_s() {
+                hpr_api::require_non_negative(&format!("motor {k}'s ejection delay"), delay_s, "s")?;
+            }
             let Some(mm) = tube.motor_mount else {
                 return Err(HprError::invalid(format!(
                     "motor {k} must be in a motor tube, got an inner tube that is not a motor mount"

@@ -67,10 +67,17 @@ impl Layout {
         for (i, c) in design.components.iter().enumerate() {
             let name = label(c, i);
             if c.kind.is_body() {
+                let roughness_m = match &c.kind {
+                    ComponentKind::Nose(x) => x.roughness_m,
+                    ComponentKind::BodyTube(x) => x.roughness_m,
+                    ComponentKind::Transition(x) => x.roughness_m,
+                    _ => 0.0,
+                };
+                hpr_api::require_non_negative(&format!("the {name}'s surface roughness"), roughness_m, "m")?;
                 if c.parent.is_some() {
                     return Err(HprError::invalid(format!(
-                        "the {name} is a body part and has no parent, got parent {:?}",
-                        c.parent
+                        "the {name} is a body part and has no parent, got parent {}",
+                        c.parent.map_or_else(|| "none".to_string(), |p| p.to_string())
                     )));
                 }
                 let (section, inner) = match &c.kind {
@@ -183,6 +190,18 @@ impl Layout {
                 inner_radius[i] = inner_radius[parent];
             }
         }
+        // A part may overhang its body part (OpenRocket draws fins or a motor tube past the aft
+        // end, and flies them), but one wholly ahead of the nose tip or behind the aft end is
+        // nowhere on the rocket.
+        for (i, c) in design.components.iter().enumerate() {
+            let (front_m, aft_m) = extents[i];
+            if !c.kind.is_body() && (aft_m < -OUTSIDE_SLACK_M || front_m > cursor + OUTSIDE_SLACK_M) {
+                return Err(HprError::invalid(format!(
+                    "the {} must be at least partly within the rocket's {cursor:.3} m from the nose tip, got it from {front_m:.3} to {aft_m:.3} m",
+                    label(c, i)
+                )));
+            }
+        }
         Ok(Self {
             extents_m: extents,
             sections,
@@ -193,6 +212,10 @@ impl Layout {
         })
     }
 }
+
+/// How far a part may lie outside the rocket and still be on it, m: rounding in a file's
+/// offsets, not a gap.
+const OUTSIDE_SLACK_M: f64 = 1e-9;
 
 fn check_wall(name: &str, wall_m: Option<f64>, radius_m: f64) -> Result<()> {
     if let Some(wall) = wall_m {

@@ -3,6 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
+use hpr_engine::environment::Environment;
+use hpr_engine::flight::{Flight, FlightOptions};
 use hpr_formats::from_file::{rocket_from_file, FromFileOptions};
 use hpr_formats::motor_file::read_motor_blocks;
 use hpr_formats::size_limit::{read_text_file, InputKind};
@@ -37,12 +39,25 @@ fn outcome(path: &Path) -> String {
             for note in design.rocket.notes() {
                 text.push_str(&format!("\nnote: {note}"));
             }
+            text.push_str(&flown(&design.rocket));
             text
         }),
     };
     match read {
         Ok(text) => format!("reads: {text}\n"),
         Err(error) => format!("error: {error}\n"),
+    }
+}
+
+/// What flying a design that reads gives: its flight's notes, or the flight's error (no numbers,
+/// which other changes to the physics move).
+fn flown(rocket: &hpr_engine::rocket::Rocket) -> String {
+    let site = Environment::new(32.99, -106.97, 1400.0).unwrap();
+    match Flight::new(rocket, &site, 2.0, FlightOptions::default()) {
+        Ok(flight) => {
+            flight.notes().iter().map(|note| format!("\nflight note: {note}")).collect::<String>() + "\nflies"
+        }
+        Err(error) => format!("\nflight error: {error}"),
     }
 }
 

@@ -24,6 +24,11 @@ use hpr_models::atmosphere::ProfileAtmosphere;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 
+/// The fastest constant wind a site may be given, m/s: the strongest gust measured at the
+/// ground is 113 m/s (Barrow Island, 1996, in the World Meteorological Organization's archive of
+/// weather extremes), and a faster wind is a mistyped number, not weather.
+pub const MAX_WIND_SPEED_M_S: f64 = 150.0;
+
 /// A launch site with its atmosphere, wind and gravity.
 #[derive(Clone)]
 pub struct Environment {
@@ -92,6 +97,12 @@ impl Environment {
     /// from north, at every height.
     pub fn with_constant_wind(mut self, speed_m_s: f64, from_deg: f64) -> Result<Self> {
         hpr_api::require_non_negative("the wind speed", speed_m_s, "m/s")?;
+        if speed_m_s > MAX_WIND_SPEED_M_S {
+            return Err(HprError::invalid(format!(
+                "the wind speed must be at most {MAX_WIND_SPEED_M_S} m/s, faster than any wind measured at the ground, got {} m/s",
+                hpr_api::readable_number(speed_m_s)
+            )));
+        }
         require_finite("the wind direction", from_deg, "deg")?;
         self.wind = constant_wind(speed_m_s, from_deg)?;
         self.wind_description = format!("{speed_m_s} m/s from {from_deg}°");

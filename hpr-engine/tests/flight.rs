@@ -258,7 +258,9 @@ fn events_come_in_order_and_each_has_its_row() {
             assert_eq!(time.len(), (end_s / interval).floor() as usize + flight.events().len());
         }
         assert_eq!(flight.columns().len(), 30);
-        assert!(flight.notes().is_empty());
+        // The idealised motor's thrust stops at once, from full thrust to none, and is noted.
+        assert_eq!(flight.notes().len(), 1, "{:?}", flight.notes());
+        assert!(flight.notes()[0].starts_with("the thrust curve ends at "), "{:?}", flight.notes());
     }
 }
 
@@ -283,8 +285,9 @@ fn the_apogee_is_where_the_climb_stops() {
 fn a_rocket_without_a_parachute_falls_unslowed_and_says_so() {
     let body = TestBody::finned();
     let flight = Flight::new(&body, &world(1.2, 30.0, 0.0), 2.0, FlightOptions::default()).unwrap();
-    assert_eq!(flight.notes().len(), 1);
-    assert!(flight.notes()[0].contains("no parachute"), "{:?}", flight.notes());
+    // Its idealised motor's thrust stops at once (noted first), and it has no parachute.
+    assert_eq!(flight.notes().len(), 2, "{:?}", flight.notes());
+    assert!(flight.notes()[1].contains("no parachute"), "{:?}", flight.notes());
     assert!(flight.landing().descent_rate_m_s > 30.0);
 }
 

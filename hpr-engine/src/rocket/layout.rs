@@ -190,14 +190,16 @@ impl Layout {
                 inner_radius[i] = inner_radius[parent];
             }
         }
-        // A part may overhang its body part (OpenRocket draws fins or a motor tube past the aft
-        // end, and flies them), but one wholly ahead of the nose tip or behind the aft end is
-        // nowhere on the rocket.
+        // A part may overhang its body part or even lie just past the rocket's end (OpenRocket
+        // flies both, and real designs hold rings a few millimetres past the aft end), but one
+        // a tenth of the rocket's length or more ahead of the nose tip or behind the aft end is
+        // on no rocket.
+        let slack_m = OUTSIDE_FRACTION * cursor;
         for (i, c) in design.components.iter().enumerate() {
             let (front_m, aft_m) = extents[i];
-            if !c.kind.is_body() && (aft_m < -OUTSIDE_SLACK_M || front_m > cursor + OUTSIDE_SLACK_M) {
+            if !c.kind.is_body() && (aft_m < -slack_m || front_m > cursor + slack_m) {
                 return Err(HprError::invalid(format!(
-                    "the {} must be at least partly within the rocket's {cursor:.3} m from the nose tip, got it from {front_m:.3} to {aft_m:.3} m",
+                    "the {} must be on the rocket, which runs {cursor:.3} m from the nose tip, got it from {front_m:.3} to {aft_m:.3} m",
                     label(c, i)
                 )));
             }
@@ -213,9 +215,8 @@ impl Layout {
     }
 }
 
-/// How far a part may lie outside the rocket and still be on it, m: rounding in a file's
-/// offsets, not a gap.
-const OUTSIDE_SLACK_M: f64 = 1e-9;
+/// How far outside the rocket a part may lie, as a fraction of the rocket's length.
+const OUTSIDE_FRACTION: f64 = 0.1;
 
 fn check_wall(name: &str, wall_m: Option<f64>, radius_m: f64) -> Result<()> {
     if let Some(wall) = wall_m {

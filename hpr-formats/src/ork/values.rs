@@ -11,6 +11,52 @@ use super::xml_tree::XmlElement;
 /// ring or pod is a part of the rocket hpr builds.
 pub const MAX_COUNT: u32 = 1000;
 
+/// The elements that hold a size, in metres, kilograms or seconds: never negative.
+const SIZES: [&str; 38] = [
+    "length",
+    "radius",
+    "outerradius",
+    "innerradius",
+    "aftradius",
+    "foreradius",
+    "thickness",
+    "aftshoulderlength",
+    "aftshoulderradius",
+    "aftshoulderthickness",
+    "foreshoulderlength",
+    "foreshoulderradius",
+    "foreshoulderthickness",
+    "shoulderlength",
+    "shoulderradius",
+    "shoulderthickness",
+    "rootchord",
+    "tipchord",
+    "height",
+    "tabheight",
+    "tablength",
+    "filletradius",
+    "mass",
+    "overridemass",
+    "packedlength",
+    "packedradius",
+    "diameter",
+    "outerdiameter",
+    "innerdiameter",
+    "linelength",
+    "deploydelay",
+    "deployaltitude",
+    "delay",
+    "baseheight",
+    "flangeheight",
+    "screwheight",
+    "launchrodlength",
+    "cordlength",
+];
+
+/// The largest size a design may give, in its unit (m, kg or s): no part of a rocket is a
+/// thousand kilometres long or weighs a thousand tonnes.
+pub const MAX_SIZE: f64 = 1e6;
+
 /// The reader's state while it walks one file: the file's name and the notes it collects.
 #[derive(Debug)]
 pub(crate) struct ReadContext {
@@ -30,18 +76,45 @@ impl ReadContext {
         }
     }
 
-    /// Parses a number, naming the element when the text is not one.
+    /// Parses a number, naming the element when the text is not one: a finite number, and for
+    /// a size (a length, radius, thickness, chord, mass, delay) zero or more and at most
+    /// [`MAX_SIZE`]. OpenRocket writes none of NaN, infinity or a negative size (none of the
+    /// 232 designs of the corpus hpr is checked against holds one), so such a value is a
+    /// damaged file, not a default to take.
     pub fn parse_number(&self, text: &str, element: &str, line: usize) -> Result<f64> {
-        text.trim()
+        let value = text
+            .trim()
             .parse::<f64>()
-            .map_err(|_| self.error(line, format!("expected a number in <{element}>, found \"{}\"", shorten(text))))
+            .map_err(|_| self.error(line, format!("expected a number in <{element}>, found \"{}\"", shorten(text))))?;
+        if !value.is_finite() {
+            return Err(self.error(line, format!("expected a finite number in <{element}>, found {}", readable(value))));
+        }
+        if SIZES.contains(&element) && !(0.0..=MAX_SIZE).contains(&value) {
+            return Err(self.error(
+                line,
+                format!(
+                    "expected a size of zero or more, at most {}, in <{element}>, found {}",
+                    readable(MAX_SIZE),
+                    readable(value)
+                ),
+            ));
+        }
+        if element == "cant" && value.abs() > 90.0 {
+            return Err(self.error(
+                line,
+                format!("expected a fin cant between -90 and 90 degrees in <cant>, found {}", readable(value)),
+            ));
+        }
+        Ok(value)
     }
 
-    /// An optional numeric child.
+    /// An optional numeric child; an empty one is an error (OpenRocket writes no empty number).
     pub fn number(&self, parent: &XmlElement, name: &str) -> Result<Option<f64>> {
         match parent.child(name) {
             None => Ok(None),
-            Some(child) if child.text.is_empty() => Ok(None),
+            Some(child) if child.text.trim().is_empty() => {
+                Err(self.error(child.line, format!("expected a number in <{name}>, found an empty element")))
+            }
             Some(child) => self.parse_number(&child.text, name, child.line).map(Some),
         }
     }

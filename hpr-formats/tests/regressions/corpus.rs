@@ -29,7 +29,11 @@ fn outcome(path: &Path) -> String {
                     )
                 })
                 .collect();
-            motors.join("\n")
+            let mut text = motors.join("\n");
+            if let Some(block) = blocks.first() {
+                text.push_str(&flown_with_motor(&block.motor));
+            }
+            text
         }),
         "csv" => read_text_file(path, InputKind::DragTable)
             .and_then(|text| read_drag_curve_csv(&text, &path.display().to_string()))
@@ -60,6 +64,21 @@ fn flown(rocket: &hpr_engine::rocket::Rocket) -> String {
         Err(error) => format!("\nflight error: {error}"),
     }
 }
+
+/// What flying a motor file's first motor in the repository's level-1 rocket gives.
+fn flown_with_motor(motor: &hpr_models::motor::ThrustCurveMotor) -> String {
+    let motor = match hpr_engine::motor::Motor::new(std::sync::Arc::new(motor.clone()), Some(6.0)) {
+        Ok(motor) => motor,
+        Err(error) => return format!("\nflight error: {error}"),
+    };
+    let options = FromFileOptions { recovery: true, motor_override: Some(motor), ..FromFileOptions::default() };
+    match rocket_from_file(LEVEL_1, &options) {
+        Ok(design) => flown(&design.rocket),
+        Err(error) => format!("\nflight error: {error}"),
+    }
+}
+
+const LEVEL_1: &str = "../validation/fixtures/ork/guides/level-1.ork";
 
 fn cases() -> Vec<PathBuf> {
     let mut cases: Vec<PathBuf> = std::fs::read_dir(CORPUS)

@@ -3,4 +3,5 @@
 #![allow(clippy::unwrap_used)] // tests may unwrap: a failure is the message
 
 mod corpus;
+mod issue_12_convert;
 mod issue_12_size_limits;

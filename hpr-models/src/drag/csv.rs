@@ -131,7 +131,11 @@ mod tests {
             for result in [read_drag_curve_csv(&text, "fuzz.csv"), read_drag_curve_csv_any_order(&text, "fuzz.csv")] {
                 match result {
                     Ok(rows) => assert!(!rows.is_empty() && rows.windows(2).all(|pair| pair[0][0] < pair[1][0])),
-                    Err(error) => assert!(error.to_string().starts_with("fuzz.csv line "), "{error}"),
+                    Err(error) => {
+                        let text = error.to_string();
+                        assert!(text.starts_with("fuzz.csv line ") || text.starts_with("fuzz.csv: "), "{error}");
+                        assert!(!text.contains("line 0"), "{error}");
+                    }
                 }
             }
         }

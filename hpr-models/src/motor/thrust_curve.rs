@@ -89,6 +89,12 @@ impl ThrustCurveMotor {
         require_positive("a motor's length_m", spec.length_m, "m")?;
         require_positive("a motor's propellant_mass_kg", spec.propellant_mass_kg, "kg")?;
         require_positive("a motor's total_mass_kg", spec.total_mass_kg, "kg")?;
+        at_most("a motor's diameter_m", spec.diameter_m, MAX_DIAMETER_M, "m")?;
+        at_most("a motor's length_m", spec.length_m, MAX_LENGTH_M, "m")?;
+        at_most("a motor's total_mass_kg", spec.total_mass_kg, MAX_MASS_KG, "kg")?;
+        if let Some(&[time_s, thrust_n]) = spec.points.iter().find(|[_, thrust_n]| *thrust_n > MAX_THRUST_N) {
+            at_most(&format!("a motor's thrust at {time_s} s"), thrust_n, MAX_THRUST_N, "N")?;
+        }
         // A motor may be all propellant: a team's motor whose casing is counted in the airframe's
         // mass (RocketPy's examples give such motors a dry mass of zero).
         if spec.propellant_mass_kg > spec.total_mass_kg {
@@ -289,6 +295,31 @@ impl ThrustCurveMotor {
             source: Some("hpr's own example".into()),
         })
         .expect("the example motor's spec is valid")
+    }
+}
+
+/// The largest motor a curve may describe. No solid motor ever flown comes near: the Space
+/// Launch System's five-segment boosters are 3.7 m across, 54 m long, 730 t loaded and give
+/// 16 MN (NASA SLS fact sheet). A larger figure is a unit mistaken (millimetres for metres) or a
+/// damaged file, and is refused where it enters, by name, before it reaches the flight.
+const MAX_DIAMETER_M: f64 = 10.0;
+/// See [`MAX_DIAMETER_M`].
+const MAX_LENGTH_M: f64 = 100.0;
+/// See [`MAX_DIAMETER_M`].
+const MAX_MASS_KG: f64 = 2e6;
+/// See [`MAX_DIAMETER_M`].
+const MAX_THRUST_N: f64 = 1e8;
+
+/// `value` if it is at most `bound`, else an error naming it.
+fn at_most(name: &str, value: f64, bound: f64, unit: &str) -> Result<f64> {
+    if value <= bound {
+        Ok(value)
+    } else {
+        Err(HprError::invalid(format!(
+            "{name} must be at most {} {unit}, larger than any motor flown, got {} {unit}",
+            hpr_api::readable_number(bound),
+            hpr_api::readable_number(value)
+        )))
     }
 }
 

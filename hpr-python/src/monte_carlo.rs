@@ -18,7 +18,7 @@ use crate::arrays::read_only_array;
 use crate::callables::Failure;
 use crate::drag_table::PyDragTable;
 use crate::environment::PyEnvironment;
-use crate::errors::{hpr_error, IntoPyResult};
+use crate::errors::IntoPyResult;
 use crate::exports::{data_frame, text_to, write_text};
 use crate::flight::drag_override;
 use crate::json_value::serialized_to_python;
@@ -72,20 +72,6 @@ pub struct PyMonteCarlo {
     site: Site,
 }
 
-/// An argument that must be a whole number from 0 to 2⁶⁴ − 1: an `hpr.HprError` naming it for an
-/// integer out of that range (Python's own conversion raises an `OverflowError` that names
-/// nothing), a `TypeError` naming it for anything else.
-fn whole_number(name: &str, value: &Bound<'_, PyAny>) -> PyResult<u64> {
-    if let Ok(number) = value.extract::<u64>() {
-        return Ok(number);
-    }
-    if value.is_instance_of::<pyo3::types::PyInt>() {
-        return Err(hpr_error(format!("{name} must be a whole number from 0 to 2**64 - 1, got {value}")));
-    }
-    let type_name = value.get_type().name().map(|n| n.to_string()).unwrap_or_default();
-    Err(pyo3::exceptions::PyTypeError::new_err(format!("{name} must be an int, got a {type_name}")))
-}
-
 #[pymethods]
 impl PyMonteCarlo {
     #[new]
@@ -102,8 +88,8 @@ impl PyMonteCarlo {
         rocket: PyRef<'_, PyRocket>,
         environment: PyRef<'_, PyEnvironment>,
         rail_length_m: f64,
-        runs: &Bound<'_, PyAny>,
-        seed: &Bound<'_, PyAny>,
+        runs: usize,
+        seed: u64,
         inclination_deg: f64,
         heading_deg: f64,
         drag_table: Option<PyRef<'_, PyDragTable>>,
@@ -122,10 +108,6 @@ impl PyMonteCarlo {
         flights: Option<(usize, usize)>,
         progress: bool,
     ) -> PyResult<Self> {
-        let runs = usize::try_from(whole_number("runs", runs)?).map_err(|_| {
-            hpr_error(format!("runs must be a whole number zero or more that fits this machine, got {runs}"))
-        })?;
-        let seed = whole_number("seed", seed)?;
         let drag_failure = Failure::default();
         // The same drag as a Flight of these arguments (and `hpr mc`) flies.
         let drag_model = drag_override(&rocket, drag_table, drag, &drag_failure)?;

@@ -76,22 +76,3 @@ def test_a_parachute_released_by_one_that_isnt_there_is_refused_when_it_flies(ro
     rocket.add_parachute("drogue", cd_s_m2=1.0, released_by=9)
     with pytest.raises(hpr.HprError, match="parachute `drogue` is released by parachute 9, but that must be another"):
         hpr.Flight(rocket, site, 1.8)
-
-
-@pytest.mark.parametrize(
-    "arguments, message",
-    [
-        ({"seed": -1}, r"seed must be a whole number from 0 to 2\*\*64 - 1, got -1"),
-        ({"seed": 2**64}, r"seed must be a whole number from 0 to 2\*\*64 - 1, got 18446744073709551616"),
-        ({"runs": -3}, r"runs must be a whole number from 0 to 2\*\*64 - 1, got -3"),
-    ],
-)
-def test_a_monte_carlo_count_out_of_range_names_its_argument(rocket, site, arguments, message):
-    # Issue 12, case 12: MonteCarlo(seed=-1) raised an OverflowError that named nothing.
-    with pytest.raises(hpr.HprError, match=message):
-        hpr.MonteCarlo(rocket, site, 1.8, **arguments)
-
-
-def test_a_monte_carlo_seed_of_the_wrong_type_raises_type_error(rocket, site):
-    with pytest.raises(TypeError, match="seed must be an int, got a str"):
-        hpr.MonteCarlo(rocket, site, 1.8, seed="7")

@@ -39,11 +39,15 @@ def test_the_first_flight_meets_the_base_drag_under_power_and_the_margin_off_the
     assert drag["parts"] == ["motor tube"]
     assert stability["parts"] == ["nose", "tube"]
     assert "leans low" in drag["message"] and "leans high" in stability["message"]
-    # Each carries the flight's highest Mach number and when it was reached.
+    # Each carries the flight's highest Mach number and when it was reached: the summary's,
+    # found between the steps where it peaks, so at or above every row's, and between the rows
+    # around the rows' highest.
     mach = first_flight["mach"]
+    time_s = first_flight["time_s"]
+    peak = int(np.argmax(mach))
     for warning in first_flight.issue_warnings:
-        assert warning["max_mach"] == first_flight.max_mach == mach.max()
-        assert warning["time_s"] == first_flight["time_s"][int(np.argmax(mach))]
+        assert warning["max_mach"] == first_flight.max_mach >= mach.max()
+        assert time_s[peak - 1] < warning["time_s"] < time_s[peak + 1]
 
 
 def test_the_margin_warning_gives_the_margin_at_the_rail_exits_angle(first_flight):

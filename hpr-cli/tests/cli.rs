@@ -160,7 +160,7 @@ fn sim_flies_a_day_of_an_era5_file_and_prints_its_air_shared_data() {
     assert!(!outside.status.success());
     assert_eq!(
         String::from_utf8_lossy(&outside.stderr),
-        "error: bella_lui_weather_data_ERA5.nc line 0: the time 2020-02-23T13:00Z is outside the file's, from 2020-02-22T00:00Z to 2020-02-22T18:00Z\n"
+        "error: bella_lui_weather_data_ERA5.nc: the time 2020-02-23T13:00Z is outside the file's, from 2020-02-22T00:00Z to 2020-02-22T18:00Z\n"
     );
 }
 

@@ -250,8 +250,10 @@ pub fn write_design_file(path: impl AsRef<Path>, design: &LoadedDesign) -> Resul
 /// one is refused, naming the first value that does not come back.
 fn check_faithful(design: &LoadedDesign) -> std::result::Result<(), String> {
     let written = crate::design_file::write_hpr(design, &[]).map_err(|error| error.to_string())?;
-    let back = crate::design_file::read_hpr(&written, "the written design", &|_| None)
+    let mut back = crate::design_file::read_hpr(&written, "the written design", &|_| None)
         .map_err(|error| format!("what it writes would not read back ({error})"))?;
+    // A source with no file name reads back named for the file read: provenance, not design.
+    back.source = design.source.clone();
     let again = crate::design_file::write_hpr(&back, &[]).map_err(|error| error.to_string())?;
     if again == written {
         return Ok(());

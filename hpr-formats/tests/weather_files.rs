@@ -106,12 +106,9 @@ fn ensemble_members_are_each_a_profile() {
     let message = |member| file.profile(47.5, 9.0, time_s, member).unwrap_err().to_string();
     assert_eq!(
         message(None),
-        "ensemble_netcdf4.nc line 0: the file holds 2 ensemble members; choose one from 0 to 1 (ensemble_member)"
+        "ensemble_netcdf4.nc: the file holds 2 ensemble members; choose one from 0 to 1 (ensemble_member)"
     );
-    assert_eq!(
-        message(Some(2)),
-        "ensemble_netcdf4.nc line 0: ensemble member 2 asked for, but the file holds 2 (0 to 1)"
-    );
+    assert_eq!(message(Some(2)), "ensemble_netcdf4.nc: ensemble member 2 asked for, but the file holds 2 (0 to 1)");
 }
 
 #[test]
@@ -123,15 +120,15 @@ fn a_time_or_site_outside_the_file_is_refused_with_its_bounds() {
     };
     assert_eq!(
         message(47.5, 9.0, noon + 60.0),
-        "era5_like_classic.nc line 0: the time 2020-02-22T12:01Z is outside the file's, from 2020-02-22T00:00Z to 2020-02-22T12:00Z"
+        "era5_like_classic.nc: the time 2020-02-22T12:01Z is outside the file's, from 2020-02-22T00:00Z to 2020-02-22T12:00Z"
     );
     assert_eq!(
         message(46.9, 9.0, noon),
-        "era5_like_classic.nc line 0: the site's latitude 46.9° is outside the file's grid, from 48° to 47°"
+        "era5_like_classic.nc: the site's latitude 46.9° is outside the file's grid, from 48° to 47°"
     );
     assert_eq!(
         message(47.5, 9.6, noon),
-        "era5_like_classic.nc line 0: the site's longitude 9.6° is outside the file's grid, from 8.5° to 9.5°"
+        "era5_like_classic.nc: the site's longitude 9.6° is outside the file's grid, from 8.5° to 9.5°"
     );
     // A longitude given 360° round is the same place.
     assert_eq!(
@@ -147,7 +144,7 @@ fn a_file_that_is_not_weather_is_refused() {
     assert!(
         not_netcdf
             .to_string()
-            .starts_with("broken.nc line 0: expected a netCDF-3 or netCDF-4 file, found what netCDF could not read: "),
+            .starts_with("broken.nc: expected a netCDF-3 or netCDF-4 file, found what netCDF could not read: "),
         "{not_netcdf}"
     );
     let no_time =
@@ -157,5 +154,5 @@ fn a_file_that_is_not_weather_is_refused() {
         "era5_like_classic.nc is a netCDF weather file of many times: give the launch time (ISO 8601 in UTC, such as 2020-02-22T13:00Z)"
     );
     let text = hpr_formats::weather::read_profile(fixture("make_fixtures.py"), 47.5, 9.0, None, None).unwrap_err();
-    assert_eq!(text.to_string(), "make_fixtures.py line 0: expected a netCDF weather file (ERA5, GFS), found neither netCDF-3 nor netCDF-4 (HDF5) bytes");
+    assert_eq!(text.to_string(), "make_fixtures.py: expected a netCDF weather file (ERA5, GFS), found neither netCDF-3 nor netCDF-4 (HDF5) bytes");
 }

@@ -53,7 +53,7 @@ def test_time_without_weather_is_refused():
 def test_a_file_that_is_not_weather_is_refused(tmp_path: pathlib.Path):
     path = tmp_path / "notes.nc"
     path.write_text("not netCDF")
-    with pytest.raises(hpr.HprError, match="notes.nc line 0: expected a netCDF weather file"):
+    with pytest.raises(hpr.HprError, match="notes.nc: expected a netCDF weather file"):
         hpr.Environment(0.0, 0.0, 0.0, weather=path, time="2020-02-22T13:00Z")
 
 

@@ -7,7 +7,7 @@ use hpr_api::{HprError, Result};
 
 use super::component::ComponentKind;
 use super::design::{Design, MountedMotor};
-use super::layout::{label, Layout};
+use super::layout::{label, Layout, Piece};
 use super::structure::structure_mass;
 use crate::aero::body::{BodyIntegrals, BodySection};
 use crate::aero::drag::{BodyDrag, BodyPressure, DragBuildUp, FinDrag, ProtrusionDrag, RoughFrictions};
@@ -61,10 +61,10 @@ pub(crate) struct Compiled {
 }
 
 impl Compiled {
-    /// Resolves and checks a design; `dropped` for a stage flown on its own after it has
-    /// dropped away, whose first part need not be a nose.
-    pub fn new(design: &Design, dropped: bool) -> Result<Self> {
-        let layout = Layout::new(design, dropped)?;
+    /// Resolves and checks a design, flown as `piece` (a stage flown on its own after it has
+    /// dropped away need not begin with a nose).
+    pub fn new(design: &Design, piece: Piece) -> Result<Self> {
+        let layout = Layout::new(design, piece)?;
         let reference_diameter_m = 2.0 * layout.max_radius_m;
         let reference_area_m2 = PI * layout.max_radius_m.powi(2);
         let mut bodies = Vec::new();

@@ -41,10 +41,22 @@ fn attached_length(kind: &ComponentKind, geometry: Option<&FinGeometry>) -> f64 
     }
 }
 
+/// What a design is flown as: a whole rocket, or one of the bodies a staged flight splits it
+/// into (checked as a whole already, whose parts may reach into the stage below or above).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Piece {
+    /// A rocket as designed.
+    Whole,
+    /// The stack of a staged rocket's upper stages, flown on after a separation.
+    Stack,
+    /// A stage that dropped away, whose first part may be a body tube or a transition.
+    Dropped,
+}
+
 impl Layout {
-    /// Places every part; `dropped` for a stage flown alone, whose first part may be a body
-    /// tube or a transition.
-    pub fn new(design: &Design, dropped: bool) -> Result<Self> {
+    /// Places every part of `design`, flown as `piece`.
+    pub fn new(design: &Design, piece: Piece) -> Result<Self> {
+        let dropped = piece == Piece::Dropped;
         let radius = design.diameter_m / 2.0;
         let n = design.components.len();
         let mut extents = vec![(0.0, 0.0); n];
@@ -193,11 +205,12 @@ impl Layout {
         // A part may overhang its body part or even lie just past the rocket's end (OpenRocket
         // flies both, and real designs hold rings a few millimetres past the aft end), but one
         // a tenth of the rocket's length or more ahead of the nose tip or behind the aft end is
-        // on no rocket.
+        // on no rocket. A staged flight's bodies are parts of a rocket checked whole, and a
+        // bulkhead of one stage may sit in the coupler of the next.
         let slack_m = OUTSIDE_FRACTION * cursor;
         for (i, c) in design.components.iter().enumerate() {
             let (front_m, aft_m) = extents[i];
-            if !c.kind.is_body() && (aft_m < -slack_m || front_m > cursor + slack_m) {
+            if piece == Piece::Whole && !c.kind.is_body() && (aft_m < -slack_m || front_m > cursor + slack_m) {
                 return Err(HprError::invalid(format!(
                     "the {} must be on the rocket, which runs {cursor:.3} m from the nose tip, got it from {front_m:.3} to {aft_m:.3} m",
                     label(c, i)

@@ -62,6 +62,7 @@ use crate::airframe::{LiftingSurface, MassProperties, Parachute};
 use crate::mass::MassElement;
 use crate::motor::Motor;
 use compiled::Compiled;
+use layout::Piece;
 
 /// A rocket: its design and the compiled form the flight reads, each shared, so a copy of the
 /// rocket (its own drag model holds one) costs two reference counts.
@@ -98,14 +99,20 @@ impl Rocket {
     /// A rocket from a whole design, checked.
     pub fn from_design(design: Design) -> Result<Self> {
         hpr_api::require_positive("a rocket's diameter", design.diameter_m, "m")?;
-        let compiled = Compiled::new(&design, false)?;
+        let compiled = Compiled::new(&design, Piece::Whole)?;
+        Ok(Self { design: Arc::new(design), compiled: Arc::new(compiled) })
+    }
+
+    /// The stack of a staged rocket's upper stages, part of a rocket already checked whole.
+    pub(crate) fn from_stack_design(design: Design) -> Result<Self> {
+        let compiled = Compiled::new(&design, Piece::Stack)?;
         Ok(Self { design: Arc::new(design), compiled: Arc::new(compiled) })
     }
 
     /// A stage that has dropped away, whose first part is a body tube or a transition, not a
     /// nose: flown as a tumbling body, its mass properties and outline are all it needs.
     pub(crate) fn from_dropped_design(design: Design) -> Result<Self> {
-        let compiled = Compiled::new(&design, true)?;
+        let compiled = Compiled::new(&design, Piece::Dropped)?;
         Ok(Self { design: Arc::new(design), compiled: Arc::new(compiled) })
     }
 
@@ -119,7 +126,7 @@ impl Rocket {
     pub fn update<T>(&mut self, change: impl FnOnce(&mut Design) -> Result<T>) -> Result<T> {
         let mut design = Design::clone(&self.design);
         let value = change(&mut design)?;
-        let compiled = Compiled::new(&design, false)?;
+        let compiled = Compiled::new(&design, Piece::Whole)?;
         self.design = Arc::new(design);
         self.compiled = Arc::new(compiled);
         Ok(value)

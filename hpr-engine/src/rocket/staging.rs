@@ -451,7 +451,7 @@ impl Rocket {
         };
         let build = |design: Design| {
             if stages.start == 0 {
-                Rocket::from_design(design)
+                Rocket::from_stack_design(design)
             } else {
                 Rocket::from_dropped_design(design)
             }

@@ -6,6 +6,7 @@
 
 use hpr_api::Site;
 use hpr_engine::flight::{column_index, offset_to_geodetic, Event, Flight, Recording, Sample};
+use hpr_engine::monte_carlo::statistics::landings_by_body;
 use hpr_engine::monte_carlo::{Ellipse, MonteCarlo};
 
 /// A point on the map: degrees north and east, and metres above sea level.
@@ -66,20 +67,39 @@ pub fn event_name(event: &Event) -> String {
     }
 }
 
-/// Each flight's landing point on the ground (at the pad's elevation), with its flight's index;
-/// a failed flight has none.
-pub fn landing_points(run: &MonteCarlo, site: &Site) -> Vec<(usize, GeoPoint)> {
-    let column = |name: &str| run.column(name).unwrap_or_default();
-    let (latitude, longitude) = (column("landing_latitude_deg"), column("landing_longitude_deg"));
-    latitude
-        .iter()
-        .zip(&longitude)
-        .enumerate()
-        .filter(|(_, (la, lo))| la.is_finite() && lo.is_finite())
-        .map(|(i, (&latitude_deg, &longitude_deg))| {
-            (i, GeoPoint { latitude_deg, longitude_deg, altitude_m: site.elevation_m })
-        })
-        .collect()
+/// One landing on the map.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LandingPoint {
+    /// Its flight's index in the run.
+    pub flight: usize,
+    /// Its body's name (`rocket` for a run whose rockets don't come apart).
+    pub body: String,
+    /// What a map calls it: `flight 7`, or a staged run's `flight 7 booster`.
+    pub name: String,
+    /// Where, on the ground at the pad's elevation.
+    pub point: GeoPoint,
+}
+
+/// Each landing on the ground, body by body (each body's of a staged run); a failed flight has
+/// none.
+pub fn landing_points(run: &MonteCarlo, site: &Site) -> Vec<LandingPoint> {
+    let bodies = landings_by_body(run);
+    let staged = bodies.len() > 1;
+    let mut points = Vec::new();
+    for body in &bodies {
+        for (k, &flight) in body.flights.iter().enumerate() {
+            let (latitude_deg, longitude_deg) = (body.latitude_deg[k], body.longitude_deg[k]);
+            if latitude_deg.is_finite() && longitude_deg.is_finite() {
+                points.push(LandingPoint {
+                    flight,
+                    body: body.body.clone(),
+                    name: if staged { format!("flight {flight} {}", body.body) } else { format!("flight {flight}") },
+                    point: GeoPoint { latitude_deg, longitude_deg, altitude_m: site.elevation_m },
+                });
+            }
+        }
+    }
+    points
 }
 
 /// An ellipse on the ground round the pad as a closed ring of points (the first repeated last).

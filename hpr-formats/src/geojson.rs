@@ -54,11 +54,11 @@ pub fn flight_geojson(flight: &Flight) -> Result<String> {
 /// A Monte Carlo run's GeoJSON: each landing a Point, each body's sigma ellipses Polygons.
 pub fn monte_carlo_geojson(run: &MonteCarlo, site: &Site) -> Result<String> {
     let mut features = Vec::new();
-    for (index, point) in landing_points(run, site) {
+    for landing in landing_points(run, site) {
         features.push(json!({
             "type": "Feature",
-            "geometry": { "type": "Point", "coordinates": position(&point) },
-            "properties": { "name": format!("flight {index}"), "flight": index },
+            "geometry": { "type": "Point", "coordinates": position(&landing.point) },
+            "properties": { "name": landing.name, "flight": landing.flight, "body": landing.body },
         }));
     }
     for landings in landings_by_body(run) {

@@ -69,8 +69,8 @@ pub fn flight_kml(flight: &Flight, name: &str) -> String {
 /// on the ground round the pad at `site`.
 pub fn monte_carlo_kml(run: &MonteCarlo, site: &Site, name: &str) -> String {
     let mut body = String::from("<Folder><name>landings</name>\n");
-    for (index, point) in landing_points(run, site) {
-        body.push_str(&point_placemark(&format!("flight {index}"), "landing", &point, "clampToGround"));
+    for landing in landing_points(run, site) {
+        body.push_str(&point_placemark(&landing.name, "landing", &landing.point, "clampToGround"));
     }
     body.push_str("</Folder>\n<Folder><name>ellipses</name>\n");
     for landings in landings_by_body(run) {

@@ -176,3 +176,55 @@ fn a_staged_rocket_is_drawn_with_its_stages_and_its_flight_plots_every_body() {
     assert!(has_text(&altitude, "booster: height") && has_text(&altitude, "sustainer: height"));
     assert!(painted_share(&render(&trajectory)) > 0.01);
 }
+
+#[test]
+fn a_staged_run_keeps_each_bodys_landing_and_maps_each_bodys_ellipses() {
+    hpr_models::link();
+    let rocket = hpr_formats::example::two_stage_rocket().unwrap();
+    let environment = hpr_formats::example::environment().unwrap();
+    let rail_m = hpr_formats::example::RAIL_LENGTH_M;
+    let flight = hpr_formats::example::flight_options();
+    let nominal = Flight::new(&rocket, &environment, rail_m, flight.clone()).unwrap();
+    // With nothing scattered every flight is the nominal one: each body's columns hold its own
+    // landing, bit for bit, and the sustainer's are the run's own landing columns.
+    let still = MonteCarloOptions { runs: 3, seed: 1, dispersion: Dispersion::default(), flight: flight.clone() };
+    let run = MonteCarlo::run(&rocket, &environment, rail_m, &still).unwrap();
+    for body in nominal.bodies() {
+        for (field, expected) in [
+            ("landing_east_m", body.summary.landing.east_m),
+            ("landing_north_m", body.summary.landing.north_m),
+            ("landing_latitude_deg", body.summary.landing.latitude_deg),
+        ] {
+            let column = run.column(&format!("{}.{field}", body.name)).unwrap();
+            assert!(column.iter().all(|v| v.to_bits() == expected.to_bits()), "{}.{field}: {column:?}", body.name);
+        }
+    }
+    assert_eq!(run.column("sustainer.landing_east_m"), run.column("landing_east_m"));
+    assert_ne!(run.column("booster.landing_east_m"), run.column("landing_east_m"));
+
+    let scattered = MonteCarloOptions {
+        runs: 12,
+        seed: 2,
+        dispersion: Dispersion { wind_sd_fraction: 0.3, wind_from_sd_deg: 20.0, ..Dispersion::default() },
+        flight,
+    };
+    let run = MonteCarlo::run(&rocket, &environment, rail_m, &scattered).unwrap();
+    let bodies = hpr_engine::monte_carlo::statistics::landings_by_body(&run);
+    let names: Vec<&str> = bodies.iter().map(|b| b.body.as_str()).collect();
+    assert_eq!(names, ["sustainer", "booster"]);
+    for body in &bodies {
+        assert_eq!(body.east_m.len(), run.flown());
+        let ellipses = body.sigma_ellipses.unwrap();
+        let mean_east = body.east_m.iter().sum::<f64>() / body.east_m.len() as f64;
+        assert!((ellipses[0].center_east_m - mean_east).abs() < 1e-9, "{}", body.body);
+    }
+    // The bodies land apart: their ellipses' centres differ.
+    let centre = |k: usize| bodies[k].sigma_ellipses.unwrap()[0].center_east_m;
+    assert!((centre(0) - centre(1)).abs() > 1.0);
+    let landing = plot_monte_carlo(&run, MonteCarloPlot::Landing).unwrap();
+    assert!(landing.contains("sustainer: 1 sigma") && landing.contains("booster: 3 sigma"));
+    let kml = hpr_formats::kml::monte_carlo_kml(&run, &environment.site(), "staged");
+    assert_eq!(kml.matches("<Polygon>").count(), 6);
+    assert_eq!(kml.matches("<Point>").count(), 2 * run.flown());
+    assert!(kml.contains("<name>flight 0 booster</name>"));
+}

@@ -258,3 +258,25 @@ def test_progress_needs_tqdm_and_a_whole_run(monkeypatch):
     monkeypatch.setitem(__import__("sys").modules, "tqdm.auto", None)
     with pytest.raises(ImportError, match=r"hpr-sim\[progress\]"):
         hpr.MonteCarlo(first_rocket(), site, 1.8, runs=4, progress=True)
+
+
+def test_a_staged_runs_maps_put_each_bodys_landings_and_ellipses(tmp_path):
+    from test_stages import booster_rocket
+
+    site = hpr.Environment(32.99, -106.97, 1400.0, wind_speed_m_s=5.0, wind_from_deg=270.0)
+    run = hpr.MonteCarlo(booster_rocket(), site, 1.8, runs=8, seed=4, inclination_deg=85.0,
+                         heading_deg=270.0, wind_sd_fraction=0.3, wind_from_sd_deg=20.0)
+    assert {"sustainer.landing_east_m", "booster.landing_east_m", "booster.landing_latitude_deg"} <= set(run.columns)
+    assert run["sustainer.landing_east_m"].tolist() == run["landing_east_m"].tolist()
+    run.to_geojson(tmp_path / "staged.geojson")
+    features = json.loads((tmp_path / "staged.geojson").read_text())["features"]
+    for body in ["sustainer", "booster"]:
+        points = [f for f in features if f["geometry"]["type"] == "Point" and f["properties"]["body"] == body]
+        assert len(points) == run.flown
+        lat, lon = run[f"{body}.landing_latitude_deg"], run[f"{body}.landing_longitude_deg"]
+        for feature in points:
+            i = feature["properties"]["flight"]
+            assert feature["geometry"]["coordinates"][:2] == [lon[i], lat[i]]
+        sigmas = [f["properties"]["sigma"] for f in features
+                  if f["geometry"]["type"] == "Polygon" and f["properties"]["body"] == body]
+        assert sigmas == [1, 2, 3]

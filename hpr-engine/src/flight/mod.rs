@@ -145,12 +145,24 @@ pub fn fly_summary(
     rail_length_m: f64,
     options: &FlightOptions,
 ) -> Result<Summary> {
+    Ok(fly_body_summaries(airframe, environment, rail_length_m, options)?.swap_remove(0))
+}
+
+/// Flies `airframe` as [`fly_summary`] does and returns every body's summary: the flight's own
+/// first (the one [`fly_summary`] returns), then, for a staged flight, each body that dropped
+/// away, in [`Flight::bodies`]' order (each landing names its body).
+pub fn fly_body_summaries(
+    airframe: &dyn Airframe,
+    environment: &Environment,
+    rail_length_m: f64,
+    options: &FlightOptions,
+) -> Result<Vec<Summary>> {
     check_options(rail_length_m, options)?;
     if let Some(staging) = airframe.staging()? {
-        let (mut bodies, _) = bodies::fly_staged(&staging, environment, rail_length_m, options)?;
-        return Ok(bodies.swap_remove(0).summary);
+        let (bodies, _) = bodies::fly_staged(&staging, environment, rail_length_m, options)?;
+        return Ok(bodies.into_iter().map(|body| body.summary).collect());
     }
-    Ok(run::fly(airframe, environment, rail_length_m, options, run::Keep::Summary)?.summary)
+    Ok(vec![run::fly(airframe, environment, rail_length_m, options, run::Keep::Summary)?.summary])
 }
 
 /// The rail and options a flight is flown with, checked.

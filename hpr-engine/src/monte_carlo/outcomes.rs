@@ -77,14 +77,52 @@ pub fn summary_numbers(summary: &Summary) -> [f64; 28] {
     .map(|value| if value.is_finite() { value } else { f64::NAN })
 }
 
-/// Where each of a run's outcome columns is among [`SUMMARY_NAMES`] (`None`: not there, NaN).
+/// The landing numbers a staged run keeps of each body, in columns `{body}.{field}` (the
+/// body's name, a dot, the field's name among [`SUMMARY_NAMES`]).
+pub const BODY_LANDING_FIELDS: [&str; 5] =
+    ["landing_latitude_deg", "landing_longitude_deg", "landing_east_m", "landing_north_m", "landing_distance_m"];
+
+/// The body landing columns of `bodies`, body by body.
+pub fn body_landing_columns(bodies: &[&str]) -> Vec<String> {
+    bodies.iter().flat_map(|body| BODY_LANDING_FIELDS.iter().map(move |field| format!("{body}.{field}"))).collect()
+}
+
+/// A body landing column's body and field (split at its last dot: a field has none).
+pub fn split_body_landing_column(column: &str) -> Option<(&str, &str)> {
+    let (body, field) = column.rsplit_once('.')?;
+    BODY_LANDING_FIELDS.contains(&field).then_some((body, field))
+}
+
+/// Where a run's outcome column's value comes from.
 #[derive(Debug, Clone)]
-pub struct OutcomeSlots(Vec<Option<usize>>);
+enum Slot {
+    /// The flight's own summary's number at this index of [`SUMMARY_NAMES`].
+    Own(usize),
+    /// The number at this index of the summary of the body of this name.
+    Body(String, usize),
+    /// Nowhere: NaN.
+    Missing,
+}
+
+/// Where each of a run's outcome columns is among [`SUMMARY_NAMES`] (`Missing`: not there, NaN),
+/// a body landing column's in that body's summary.
+#[derive(Debug, Clone)]
+pub struct OutcomeSlots(Vec<Slot>);
 
 impl OutcomeSlots {
     /// The slots of `columns`.
     pub fn new(columns: &[String]) -> Self {
-        Self(columns.iter().map(|c| SUMMARY_NAMES.iter().position(|n| n == c)).collect())
+        let index = |name: &str| SUMMARY_NAMES.iter().position(|n| *n == name);
+        Self(
+            columns
+                .iter()
+                .map(|column| match (index(column), split_body_landing_column(column)) {
+                    (Some(i), _) => Slot::Own(i),
+                    (None, Some((body, field))) => index(field).map_or(Slot::Missing, |i| Slot::Body(body.into(), i)),
+                    (None, None) => Slot::Missing,
+                })
+                .collect(),
+        )
     }
 
     /// How many columns.
@@ -92,9 +130,21 @@ impl OutcomeSlots {
         self.0.len()
     }
 
-    /// A summary's values in the columns' order.
-    pub fn values(&self, summary: &Summary) -> Vec<f64> {
-        let numbers = summary_numbers(summary);
-        self.0.iter().map(|slot| slot.map_or(f64::NAN, |i| numbers[i])).collect()
+    /// The values of a flight whose bodies' summaries are `summaries`, its own first (as
+    /// [`crate::flight::fly_body_summaries`] gives them), in the columns' order; a body the
+    /// flight has not (by its landing's name) gives NaN.
+    pub fn values_of(&self, summaries: &[Summary]) -> Vec<f64> {
+        let numbers: Vec<[f64; 28]> = summaries.iter().map(summary_numbers).collect();
+        let of_body = |body: &str, i: usize| {
+            summaries.iter().position(|s| s.landing.body.as_deref() == Some(body)).map_or(f64::NAN, |k| numbers[k][i])
+        };
+        self.0
+            .iter()
+            .map(|slot| match slot {
+                Slot::Own(i) => numbers.first().map_or(f64::NAN, |own| own[*i]),
+                Slot::Body(body, i) => of_body(body, *i),
+                Slot::Missing => f64::NAN,
+            })
+            .collect()
     }
 }

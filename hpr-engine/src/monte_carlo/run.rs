@@ -10,13 +10,13 @@ use serde::{Deserialize, Serialize};
 
 use super::dispersion::Dispersion;
 use super::draws::FlightRng;
-use super::outcomes::OutcomeSlots;
+use super::outcomes::{body_landing_columns, OutcomeSlots};
 use super::scaled_models::{DispersedWind, ScaledDrag};
 use super::sensitivity::Sensitivity;
 use super::statistics::{LandingEllipses, Spread};
 use crate::airframe::Airframe;
 use crate::environment::Environment;
-use crate::flight::{fly_summary, Flight, FlightOptions, Summary};
+use crate::flight::{fly_body_summaries, fly_summary, Flight, FlightOptions, Summary};
 use crate::motor::Motor;
 use crate::rocket::{DispersedParts, Rocket};
 
@@ -187,13 +187,18 @@ impl MonteCarlo {
         options: &MonteCarloOptions,
     ) -> Result<Self> {
         options.dispersion.validate()?;
-        let nominal = Flight::new(rocket, environment, rail_length_m, options.flight.clone())?.summary().clone();
+        let nominal_flight = Flight::new(rocket, environment, rail_length_m, options.flight.clone())?;
+        let nominal = nominal_flight.summary().clone();
+        let mut outcome_columns: Vec<String> = outcome_values(&nominal).into_iter().map(|(name, _)| name).collect();
+        // A staged run keeps each body's landing too, to map each body's own scatter.
+        let bodies: Vec<&str> = nominal_flight.bodies().iter().map(|body| body.name.as_str()).collect();
+        outcome_columns.extend(body_landing_columns(&bodies));
         Ok(Self {
             hpr_version: env!("CARGO_PKG_VERSION"),
             runs: options.runs,
             seed: options.seed,
             dispersion: options.dispersion,
-            outcome_columns: outcome_values(&nominal).into_iter().map(|(name, _)| name).collect(),
+            outcome_columns,
             nominal,
             input_columns: input_columns(rocket),
             flights: Vec::new(),
@@ -517,9 +522,9 @@ fn fly_drawn(
         Err(error) => return Ok(failed(FailedAt::Inputs, error.to_string(), drawn.columns)),
     };
     // The summary alone: no recording, flags or notes, which the run does not keep.
-    match fly_summary(&dispersed, &environment, rail_length_m, &flight_options) {
-        Ok(summary) => {
-            Ok(FlightResult { index, inputs: drawn.columns, outcomes: slots.values(&summary), failure: None })
+    match fly_body_summaries(&dispersed, &environment, rail_length_m, &flight_options) {
+        Ok(summaries) => {
+            Ok(FlightResult { index, inputs: drawn.columns, outcomes: slots.values_of(&summaries), failure: None })
         }
         // A user's function that raised stops the run (its caller raises the function's own
         // exception); any other error is this flight's failure, kept and counted.
@@ -649,7 +654,7 @@ mod tests {
             let summary = distinct_summary(body);
             let through_json = outcome_values(&summary);
             let columns: Vec<String> = through_json.iter().map(|(name, _)| name.clone()).collect();
-            let direct = OutcomeSlots::new(&columns).values(&summary);
+            let direct = OutcomeSlots::new(&columns).values_of(std::slice::from_ref(&summary));
             assert_eq!(direct.len(), through_json.len());
             for ((name, expected), got) in through_json.iter().zip(&direct) {
                 assert_eq!(got.to_bits(), expected.to_bits(), "{name}: {got} read, {expected} through JSON");

@@ -4,6 +4,7 @@
 
 use serde::Serialize;
 
+use super::outcomes::split_body_landing_column;
 use super::run::MonteCarlo;
 
 /// Mean, sample standard deviation and the 5, 50 and 95% points of one outcome.
@@ -95,48 +96,71 @@ impl Ellipse {
     }
 }
 
-/// One body's landings in a run: its name, the points east and north of the pad (m), and its
-/// 1, 2 and 3 sigma ellipses.
+/// One body's landings in a run: its name, each landing's flight, the points east and north of
+/// the pad (m) and on the map (degrees), and its 1, 2 and 3 sigma ellipses.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyLandings {
     /// The body's name (`rocket` for a run whose rockets don't come apart).
     pub body: String,
+    /// Each landing's flight, by its index in the run.
+    pub flights: Vec<usize>,
     /// Each landing east of the pad, m.
     pub east_m: Vec<f64>,
     /// Each landing north of the pad, m.
     pub north_m: Vec<f64>,
+    /// Each landing's latitude, degrees north.
+    pub latitude_deg: Vec<f64>,
+    /// Each landing's longitude, degrees east.
+    pub longitude_deg: Vec<f64>,
     /// Its [`sigma_ellipses`], with three landings or more.
     pub sigma_ellipses: Option<[Ellipse; 3]>,
 }
 
-/// A run's landings body by body (its `landing_body` column: every landing is the rocket's
-/// until stages drop away), the failed flights, which have none, left out.
+/// A run's landings body by body: a staged run's each body's own (its `{body}.landing_*`
+/// columns, in the stack's order), any other run's the rocket's; the failed flights, which
+/// have none, left out.
 pub fn landings_by_body(run: &MonteCarlo) -> Vec<BodyLandings> {
-    let column = |name: &str| run.column(name).unwrap_or_default();
-    let (east, north, body) = (column("landing_east_m"), column("landing_north_m"), column("landing_body"));
-    let mut bodies: Vec<(Option<u64>, Vec<f64>, Vec<f64>)> = Vec::new();
+    let mut bodies: Vec<&str> = Vec::new();
+    for column in &run.outcome_columns {
+        if let Some((body, _)) = split_body_landing_column(column) {
+            if !bodies.contains(&body) {
+                bodies.push(body);
+            }
+        }
+    }
+    if bodies.is_empty() {
+        return vec![body_landings(run, "rocket", "")];
+    }
+    bodies.into_iter().map(|body| body_landings(run, body, &format!("{body}."))).collect()
+}
+
+/// The landings in the columns named `prefix` and the landing field, as body `body`'s.
+fn body_landings(run: &MonteCarlo, body: &str, prefix: &str) -> BodyLandings {
+    let column = |field: &str| run.column(&format!("{prefix}{field}")).unwrap_or_default();
+    let (east, north) = (column("landing_east_m"), column("landing_north_m"));
+    let (latitude, longitude) = (column("landing_latitude_deg"), column("landing_longitude_deg"));
+    let index = run.column("flight").unwrap_or_default();
+    let mut landings = BodyLandings {
+        body: body.to_owned(),
+        flights: Vec::new(),
+        east_m: Vec::new(),
+        north_m: Vec::new(),
+        latitude_deg: Vec::new(),
+        longitude_deg: Vec::new(),
+        sigma_ellipses: None,
+    };
     for (i, (&e, &n)) in east.iter().zip(&north).enumerate() {
         if !(e.is_finite() && n.is_finite()) {
             continue;
         }
-        let key = body.get(i).filter(|b| b.is_finite()).map(|b| b.to_bits());
-        match bodies.iter_mut().find(|(k, _, _)| *k == key) {
-            Some((_, es, ns)) => {
-                es.push(e);
-                ns.push(n);
-            }
-            None => bodies.push((key, vec![e], vec![n])),
-        }
+        landings.flights.push(index.get(i).map_or(i, |&f| f as usize));
+        landings.east_m.push(e);
+        landings.north_m.push(n);
+        landings.latitude_deg.push(latitude.get(i).copied().unwrap_or(f64::NAN));
+        landings.longitude_deg.push(longitude.get(i).copied().unwrap_or(f64::NAN));
     }
-    bodies
-        .into_iter()
-        .map(|(key, east_m, north_m)| BodyLandings {
-            body: key.map_or_else(|| "rocket".to_owned(), |bits| format!("body {}", f64::from_bits(bits))),
-            sigma_ellipses: sigma_ellipses(&east_m, &north_m),
-            east_m,
-            north_m,
-        })
-        .collect()
+    landings.sigma_ellipses = sigma_ellipses(&landings.east_m, &landings.north_m);
+    landings
 }
 
 /// The landing ellipses of a run.

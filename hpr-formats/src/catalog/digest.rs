@@ -1,7 +1,7 @@
 //! The motor digest OpenRocket stores in a design file's `<motor>` next to its name, so a
 //! design can say which of several curves of one motor it flew.
 //!
-//! As openrocket.md §5.2 describes OpenRocket's `MotorDigest`: an MD5 over big-endian 32-bit
+//! OpenRocket's `MotorDigest`: an MD5 over big-endian 32-bit
 //! integers, block after block, each block its order number, its count of values, then each
 //! value times the block's multiplier, rounded. A RASP-style motor has three blocks: its times
 //! (order 0, ×1000), its loaded and burnt-out masses in kg (order 1, ×10 000) and its thrusts
@@ -15,7 +15,7 @@
 
 use hpr_models::motor::ThrustCurveMotor;
 
-use super::md5::md5_hex;
+use md5::{Digest, Md5};
 
 /// OpenRocket's digest of a motor's curve and masses, 32 lower-case hexadecimal digits.
 pub fn openrocket_digest(motor: &ThrustCurveMotor) -> String {
@@ -36,6 +36,11 @@ pub fn openrocket_digest(motor: &ThrustCurveMotor) -> String {
     md5_hex(&bytes)
 }
 
+/// The MD5 digest (RFC 1321) of `message` as 32 lower-case hexadecimal digits, as OpenRocket writes it.
+fn md5_hex(message: &[u8]) -> String {
+    Md5::digest(message).iter().map(|byte| format!("{byte:02x}")).collect()
+}
+
 fn push_int(bytes: &mut Vec<u8>, value: i32) {
     bytes.extend_from_slice(&value.to_be_bytes());
 }
@@ -48,7 +53,14 @@ fn java_round(value: f64) -> i32 {
 
 #[cfg(test)]
 mod tests {
-    use super::java_round;
+    use super::{java_round, md5_hex};
+
+    #[test]
+    fn the_digest_is_written_as_rfc_1321_prints_it() {
+        // RFC 1321, appendix A.5.
+        assert_eq!(md5_hex(b""), "d41d8cd98f00b204e9800998ecf8427e");
+        assert_eq!(md5_hex(b"message digest"), "f96b697d7cb7938d525a2f31aaf161d0");
+    }
 
     #[test]
     fn rounding_is_half_up() {

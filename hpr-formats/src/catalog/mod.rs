@@ -29,7 +29,6 @@ pub mod digest;
 pub mod generate;
 mod lookup;
 mod manufacturer;
-mod md5;
 pub mod names;
 pub mod record;
 

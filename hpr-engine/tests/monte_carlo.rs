@@ -242,7 +242,7 @@ fn the_summary_alone_is_the_whole_flights_summary_bit_for_bit() {
 #[test]
 fn slices_carried_as_text_join_bit_for_bit_failed_flights_and_all() {
     // A mass deviation this wide draws masses below zero: failed flights, NaN in their columns.
-    let dispersion = Dispersion { mass_sd_fraction: 0.8, ..every_input_scattered() };
+    let dispersion = Dispersion { mass_sd_fraction: 1.5, ..every_input_scattered() };
     let options = options(10, 11, dispersion);
     let (rocket, site) = (example::rocket().unwrap(), example::environment().unwrap());
     let whole = MonteCarlo::run(&rocket, &site, example::RAIL_LENGTH_M, &options).unwrap();

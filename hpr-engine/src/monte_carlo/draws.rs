@@ -1,14 +1,15 @@
 //! The random numbers of one flight of a run.
 //!
 //! Flight `i` of a run with seed `s` draws from its own ChaCha20 stream: the key is `s`, the stream
-//! number is `i`. ChaCha20's output is fixed by its specification (RFC 8439), not by a library's
-//! release, so a run is the same bit for bit on any number of threads, from any face, and a run
-//! flown in slices of `i` joins into the same result. Normal deviates come from the Box–Muller
-//! transform written here, for the same reason: a library's sampler may change between releases.
+//! number is `i`. ChaCha20's output is fixed by its specification (RFC 8439), so a run is the same
+//! bit for bit on any number of threads, from any face, and a run flown in slices of `i` joins
+//! into the same result. Normal deviates come from `rand_distr`'s ziggurat sampler, whose version
+//! `Cargo.lock` holds; a test pins a seeded run's first deviates, so a release that moved them
+//! would be caught rather than shift every Monte Carlo in silence.
 
-use rand::RngCore;
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha20Rng;
+use rand_distr::{Distribution, StandardNormal};
 
 /// The generator of one flight: ChaCha20 keyed by the run's seed, on the flight's own stream.
 #[derive(Debug, Clone)]
@@ -26,23 +27,10 @@ impl FlightRng {
         Self { chacha }
     }
 
-    /// A uniform deviate in the open interval (0, 1), from the top 53 bits of one 64-bit word.
-    pub fn uniform_open(&mut self) -> f64 {
-        loop {
-            let bits = self.chacha.next_u64() >> 11;
-            if bits != 0 {
-                return bits as f64 * (1.0 / (1_u64 << 53) as f64);
-            }
-        }
-    }
-
-    /// A standard normal deviate (mean 0, standard deviation 1), by the Box–Muller transform
-    /// (Box and Muller 1958, Ann. Math. Statist. 29(2):610-611), using its cosine branch only so
-    /// each deviate takes exactly two uniforms.
+    /// A standard normal deviate (mean 0, standard deviation 1), by the ziggurat method (Marsaglia
+    /// and Tsang 2000, J. Stat. Softw. 5(8), as `rand_distr` implements it).
     pub fn standard_normal(&mut self) -> f64 {
-        let u1 = self.uniform_open();
-        let u2 = self.uniform_open();
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+        StandardNormal.sample(&mut self.chacha)
     }
 }
 
@@ -67,7 +55,16 @@ mod tests {
     }
 
     #[test]
+    fn a_seeded_runs_first_deviates_are_pinned() {
+        // Recorded with rand_distr 0.4.3: a sampler release that changes them changes every run.
+        let mut rng = FlightRng::new(2026, 0);
+        let first: Vec<f64> = (0..3).map(|_| rng.standard_normal()).collect();
+        assert_eq!(first, [0.4947435428156837, 1.0552498812369104, -0.8608430901962906]);
+    }
+
+    #[test]
     fn the_stream_is_chacha20s_own() {
+        use rand::RngCore;
         // RFC 8439 §2.3.2 keys ChaCha20 with 32 bytes; with an all-zero key, nonce and counter
         // its first block begins 76 b8 e0 ad a0 f1 3d 90 (RFC 8439 Appendix A.1, test vector 1).
         let mut rng = FlightRng::new(0, 0);

@@ -90,11 +90,7 @@ fn motors_show_h54_json_has_the_files_impulse() {
 
 #[test]
 fn motors_show_h54_matches_the_eng_file_shared_data() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/motors/Cesaroni_H54.eng");
-    if !std::path::Path::new(path).is_file() {
-        println!("skipped: {path} is not there (the team's shared data)");
-        return;
-    }
+    let Some(path) = hpr_testing::shared_data("motors/Cesaroni_H54.eng") else { return };
     let file_ns = hpr_formats::motor_file::read_motor_file(path).unwrap()[0].total_impulse_ns();
     let motor = json_of(&["motors", "show", "H54", "--json"]);
     let shown_ns = motor["total_impulse_ns"].as_f64().unwrap();
@@ -120,15 +116,7 @@ fn an_unknown_motor_fails_with_the_librarys_message() {
 }
 
 fn shared_weather_file(name: &str) -> Option<String> {
-    let path =
-        std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/rocketpy/data/weather"))
-            .join(name);
-    if path.is_file() {
-        Some(path.display().to_string())
-    } else {
-        println!("skipped: {} is not there (the team's shared data)", path.display());
-        None
-    }
+    hpr_testing::shared_data(&format!("rocketpy/data/weather/{name}")).map(|path| path.display().to_string())
 }
 
 #[test]

@@ -693,7 +693,7 @@ mod tests {
         let start = chapter.find("<a id=\"issue-1\"></a>").expect("the chapter's first entry");
         let entries = chapter_entries();
         if chapter[start..] != entries {
-            if std::env::var_os("HPR_BLESS").is_some() {
+            if hpr_testing::bless() {
                 std::fs::write(path, format!("{}{entries}", &chapter[..start])).unwrap();
             } else {
                 panic!("{path}'s entries are not the data's (known_issues.json); run `HPR_BLESS=1 cargo test -p hpr-engine --lib known_issues` and read the diff");

@@ -1,5 +1,5 @@
 //! The book's flight chapters: each example prints what its `.out` file holds (the book includes
-//! both), and the chapters include them. `HPR_WRITE_EXAMPLES=1` rewrites the `.out` files after a
+//! both), and the chapters include them. `HPR_BLESS=1` rewrites the `.out` files after a
 //! deliberate change.
 
 #![allow(clippy::unwrap_used)]
@@ -16,7 +16,7 @@ const BOOK: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/src");
 
 fn holds(name: &str, printed: &str) {
     let path = format!("{EXAMPLES}/{name}.out");
-    if std::env::var_os("HPR_WRITE_EXAMPLES").is_some() {
+    if hpr_testing::bless() {
         std::fs::write(&path, printed).unwrap();
     }
     assert_eq!(printed, std::fs::read_to_string(&path).unwrap(), "{name} prints other than {path}");

@@ -13,7 +13,6 @@ use hpr_engine::known_issues::KNOWN_ISSUES;
 const REPORT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/reports/conformance.md");
 const CHAPTER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/src/known-issues.md");
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/known_issues.json");
-const SHARED_DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data");
 
 /// One value of the table: hpr's, OpenRocket's (None for `—`) and the difference, % (None when
 /// not given).
@@ -167,7 +166,7 @@ fn quoted(number: u32, template: &str, values: &[String]) {
     if message.contains(&phrase) {
         return;
     }
-    if std::env::var_os("HPR_BLESS").is_none() {
+    if !hpr_testing::bless() {
         panic!(
             "the conformance report ({}) now gives issue {number} `{phrase}`; its message says: {message}\nrun `HPR_BLESS=1 cargo test -p hpr-engine --test known_issues_evidence` and read the diff",
             report_path(),
@@ -266,7 +265,7 @@ fn issues_6_and_7_one_designs_figures_are_the_reports() {
 fn stored_wind_m_s(row: &Row) -> Option<f64> {
     let path = ["openrocket/examples", "ork-corpus"]
         .iter()
-        .map(|folder| std::path::Path::new(SHARED_DATA).join(folder).join(&row.file))
+        .map(|folder| hpr_testing::shared_data_dir().join(folder).join(&row.file))
         .find(|p| p.is_file())?;
     let document = hpr_formats::ork::read_ork_file(&path).ok()?;
     let simulation = document.simulations.iter().find(|s| s.name == row.simulation)?;
@@ -276,8 +275,8 @@ fn stored_wind_m_s(row: &Row) -> Option<f64> {
 
 #[test]
 fn issue_8_the_margin_in_calm_air_and_in_a_wind_is_the_reports_shared_data() {
-    if !std::path::Path::new(SHARED_DATA).is_dir() {
-        println!("skipped: {SHARED_DATA} is not there (the stored simulations' winds are read from their .ork files)");
+    // The stored simulations' winds are read from their .ork files.
+    if hpr_testing::shared_data("").is_none() {
         return;
     }
     let (mut calm, mut windy) = (Vec::new(), Vec::new());

@@ -114,12 +114,12 @@ fn rocket_cd_gap(mach: f64) -> f64 {
     calisto().cd0(mach, false).unwrap() - rocketpy_power_off_cd(mach)
 }
 
-/// The committed design file is this rocket; `HPR_WRITE_DESIGNS=1 cargo test -p hpr-engine
+/// The committed design file is this rocket; `HPR_BLESS=1 cargo test -p hpr-engine
 /// --test rocket_calisto` rewrites it after a deliberate change.
 #[test]
 fn the_validation_design_file_is_this_calisto() {
     let rocket = calisto();
-    if std::env::var_os("HPR_WRITE_DESIGNS").is_some() {
+    if hpr_testing::bless() {
         std::fs::create_dir_all(std::path::Path::new(DESIGN).parent().unwrap()).unwrap();
         std::fs::write(DESIGN, rocket.design_json().unwrap() + "\n").unwrap();
     }

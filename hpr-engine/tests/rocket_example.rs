@@ -12,11 +12,11 @@ use your_own_rocket::builder;
 const OUTPUT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/builder.out");
 const YOUR_OWN_OUTPUT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/your_own_rocket.out");
 
-/// `HPR_WRITE_EXAMPLES=1` rewrites the file after a deliberate change.
+/// `HPR_BLESS=1` rewrites the file after a deliberate change.
 #[test]
 fn the_builders_example_prints_what_the_book_shows() {
     let printed = builder::report(&builder::builders_example().unwrap()).unwrap();
-    if std::env::var_os("HPR_WRITE_EXAMPLES").is_some() {
+    if hpr_testing::bless() {
         std::fs::write(OUTPUT, &printed).unwrap();
     }
     assert_eq!(printed, std::fs::read_to_string(OUTPUT).unwrap());
@@ -33,7 +33,7 @@ fn the_builders_example_is_as_stable_as_the_page_says() {
 #[test]
 fn your_own_rocket_prints_what_the_book_shows() {
     let printed = your_own_rocket::report().unwrap();
-    if std::env::var_os("HPR_WRITE_EXAMPLES").is_some() {
+    if hpr_testing::bless() {
         std::fs::write(YOUR_OWN_OUTPUT, &printed).unwrap();
     }
     assert_eq!(printed, std::fs::read_to_string(YOUR_OWN_OUTPUT).unwrap());

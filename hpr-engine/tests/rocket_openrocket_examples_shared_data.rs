@@ -6,8 +6,6 @@
 
 #![allow(clippy::unwrap_used)]
 
-const EXAMPLES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/openrocket/examples");
-
 /// (file, time s, Mach, OpenRocket's CP m, its mass at ignition kg, its CG at ignition m), read
 /// from the files' stored "flightdata" rows.
 const STORED: [(&str, f64, f64, f64, f64, f64); 7] = [
@@ -22,13 +20,9 @@ const STORED: [(&str, f64, f64, f64, f64, f64); 7] = [
 
 #[test]
 fn openrockets_examples_have_openrockets_centre_of_pressure_shared_data() {
-    if !std::path::Path::new(EXAMPLES).is_dir() {
-        println!("skipped: {EXAMPLES} is absent (the shared data is not here)");
-        return;
-    }
+    let Some(examples) = hpr_testing::shared_data("openrocket/examples") else { return };
     for (file, time_s, mach, cp_m, mass_kg, cg_m) in STORED {
-        let loaded =
-            hpr_formats::from_file::rocket_from_file(format!("{EXAMPLES}/{file}"), &Default::default()).unwrap();
+        let loaded = hpr_formats::from_file::rocket_from_file(examples.join(file), &Default::default()).unwrap();
         let rocket = loaded.rocket;
         let margin = rocket.margin(time_s, mach).unwrap();
         let ignition = rocket.mass_properties(0.0).unwrap();
@@ -63,14 +57,10 @@ const STORED_DRAG: [(&str, f64, f64, f64, bool); 9] = [
 
 #[test]
 fn openrockets_examples_have_openrockets_drag_shared_data() {
-    if !std::path::Path::new(EXAMPLES).is_dir() {
-        println!("skipped: {EXAMPLES} is absent (the shared data is not here)");
-        return;
-    }
+    let Some(examples) = hpr_testing::shared_data("openrocket/examples") else { return };
     let air = hpr_api::AirState::sea_level_standard();
     for (file, mach, reynolds, cd, buttons) in STORED_DRAG {
-        let rocket =
-            hpr_formats::from_file::rocket_from_file(format!("{EXAMPLES}/{file}"), &Default::default()).unwrap().rocket;
+        let rocket = hpr_formats::from_file::rocket_from_file(examples.join(file), &Default::default()).unwrap().rocket;
         // The airspeed that gives OpenRocket's Reynolds number on the body's length.
         let airspeed = reynolds * air.viscosity_pa_s / (air.density_kg_m3 * rocket.body_length_m());
         let ours = rocket.drag_breakdown_in(mach, airspeed, &air, false).unwrap().total;

@@ -13,10 +13,7 @@
 use hpr_api::AirState;
 use hpr_formats::ork::{read_ork_file, rocket_from_ork, OrkFlightOptions};
 
-const CASES: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../shared/data/ork-corpus/Advanced-Propulsion-Association__Rocket-Hazard-Zone-Analysis/test-cases"
-);
+const CASES: &str = "ork-corpus/Advanced-Propulsion-Association__Rocket-Hazard-Zone-Analysis/test-cases";
 
 /// Files whose launch lugs and buttons are none or negligible, so OpenRocket's pressure column
 /// holds the nose and fins alone (hpr's button model is not OpenRocket's newer one).
@@ -24,13 +21,10 @@ const FILES: [&str; 3] = ["218_ORK_PR2.ork", "401_ORK_PR2.ork", "407_ORK_PR2.ork
 
 #[test]
 fn supersonic_drag_terms_are_openrockets_shared_data() {
-    if !std::path::Path::new(CASES).is_dir() {
-        println!("skipped: {CASES} is absent (the shared data is not here)");
-        return;
-    }
+    let Some(cases) = hpr_testing::shared_data(CASES) else { return };
     hpr_models::link();
     for file in FILES {
-        let document = read_ork_file(format!("{CASES}/{file}")).unwrap();
+        let document = read_ork_file(cases.join(file)).unwrap();
         let simulation = &document.simulations[0];
         let options = OrkFlightOptions {
             configuration: simulation.conditions.configuration_id.clone(),

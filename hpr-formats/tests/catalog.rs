@@ -8,13 +8,8 @@ use hpr_formats::catalog::{
 };
 
 fn shared() -> Option<PathBuf> {
-    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared"));
-    if path.join("data/motors").is_dir() {
-        Some(path)
-    } else {
-        println!("skipped: {} is not there (the team's shared data)", path.display());
-        None
-    }
+    hpr_testing::shared_data("motors")?;
+    Some(hpr_testing::shared_data_dir().join(".."))
 }
 
 #[test]
@@ -189,7 +184,7 @@ fn the_committed_catalogue_is_what_the_generator_writes_shared_data() {
     let corpus = shared.join("data/motor-corpus");
     if !index.is_file() || !corpus.is_dir() {
         // Without OpenRocket's names or the corpus the generator writes another (valid) catalogue.
-        println!("skipped: {} or {} is not there (the team's shared data)", index.display(), corpus.display());
+        hpr_testing::skip(&format!("{} or {} is not there (the shared data)", index.display(), corpus.display()));
         return;
     }
     let generated = generate::generate(&shared.join("data/motors"), Some(&corpus), Some(&index)).unwrap();

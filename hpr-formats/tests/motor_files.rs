@@ -6,13 +6,7 @@ use std::path::{Path, PathBuf};
 use hpr_formats::motor_file::{read_motor_blocks, read_motor_file};
 
 fn shared_data() -> Option<PathBuf> {
-    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data"));
-    if path.is_dir() {
-        Some(path)
-    } else {
-        println!("skipped: {} is not there (the team's shared data)", path.display());
-        None
-    }
+    hpr_testing::shared_data("")
 }
 
 fn motor_files(folder: &Path) -> Vec<PathBuf> {
@@ -87,7 +81,7 @@ fn the_rse_mass_column_is_the_impulse_rule_shared_data() {
     let Some(file) =
         motor_files(&data.join("motor-corpus")).into_iter().find(|f| f.ends_with("rse_motor_example_file.rse"))
     else {
-        println!("skipped: the corpus has no rse_motor_example_file.rse");
+        hpr_testing::skip("the corpus has no rse_motor_example_file.rse");
         return;
     };
     let motor = &read_motor_file(&file).unwrap()[0];

@@ -5,17 +5,9 @@ use std::path::PathBuf;
 
 use hpr_formats::ork::read_ork_file;
 
-fn shared_data() -> Option<PathBuf> {
-    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data"));
-    path.is_dir().then_some(path)
-}
-
 #[test]
 fn every_ork_file_parses_or_errors_clearly_shared_data() {
-    let Some(data) = shared_data() else {
-        println!("skipped: ../shared/data is absent, so there are no .ork files to read");
-        return;
-    };
+    let Some(data) = hpr_testing::shared_data("") else { return };
     let mut files = Vec::new();
     for folder in ["openrocket/examples", "openrocket/legacy", "ork-corpus"] {
         files.extend(hpr_formats::ork::ork_files_under(&data.join(folder)));
@@ -59,10 +51,7 @@ fn every_ork_file_parses_or_errors_clearly_shared_data() {
 fn openrocket_examples_lit_at_launch_fly_or_are_refused_by_name_shared_data() {
     use hpr_api::HprError;
     use hpr_formats::ork::{all_motors_lit_at_launch, configuration_label, rocket_from_ork, OrkFlightOptions};
-    let Some(data) = shared_data() else {
-        println!("skipped: ../shared/data is absent, so OpenRocket's examples are not here to fly");
-        return;
-    };
+    let Some(data) = hpr_testing::shared_data("") else { return };
     hpr_models::link();
     let files = hpr_formats::ork::ork_files_under(&data.join("openrocket/examples"));
     let (mut flown, mut refused, mut candidates) = (0, 0, 0);
@@ -129,10 +118,7 @@ fn files_configurations(files: &[PathBuf]) -> usize {
 #[test]
 fn every_configuration_maps_or_errors_clearly_shared_data() {
     use hpr_formats::ork::{rocket_from_ork, OrkFlightOptions};
-    let Some(data) = shared_data() else {
-        println!("skipped: ../shared/data is absent, so there are no .ork files to map");
-        return;
-    };
+    let Some(data) = hpr_testing::shared_data("") else { return };
     hpr_models::link();
     let mut files = Vec::new();
     for folder in ["openrocket/examples", "openrocket/legacy", "ork-corpus"] {

@@ -10,11 +10,6 @@ use std::path::PathBuf;
 use hpr_api::HprError;
 use hpr_formats::ork::{all_motors_lit_at_launch, read_ork_file, rocket_from_ork, OrkFlightOptions, MISSING_MOTOR};
 
-fn shared_data() -> Option<PathBuf> {
-    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data"));
-    path.is_dir().then_some(path)
-}
-
 /// The impulse class a designation names: its first letter when a digit follows it, after an
 /// optional total impulse in front (Cesaroni's `408I345`); `None` for a name like `Edna`.
 fn named_class(designation: &str) -> Option<(Option<f64>, char)> {
@@ -28,10 +23,7 @@ fn named_class(designation: &str) -> Option<(Option<f64>, char)> {
 
 #[test]
 fn motors_missing_from_the_catalogue_fly_from_stored_thrust_with_their_named_class_shared_data() {
-    let Some(data) = shared_data() else {
-        println!("skipped: ../shared/data is absent, so there are no real files with stored simulations");
-        return;
-    };
+    let Some(data) = hpr_testing::shared_data("") else { return };
     hpr_models::link();
     let mut files = Vec::new();
     for folder in ["openrocket/examples", "ork-corpus"] {

@@ -47,7 +47,7 @@ fn the_stages_chapters_design_is_the_examples_two_stage_rocket() {
     hpr_models::link();
     let path = format!("{}/../{CHAPTER_DESIGN}", env!("CARGO_MANIFEST_DIR"));
     let written = example::two_stage_rocket().unwrap().design_json().unwrap() + "\n";
-    if std::env::var("HPR_BLESS").is_ok_and(|v| v == "1") {
+    if hpr_testing::bless() {
         std::fs::write(&path, &written).unwrap();
     }
     let stored =

@@ -7,13 +7,7 @@ use hpr_formats::weather::netcdf::PressureLevelFile;
 use hpr_formats::weather::time::parse_iso8601_utc;
 
 fn shared_weather() -> Option<PathBuf> {
-    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/rocketpy/data/weather"));
-    if path.is_dir() {
-        Some(path)
-    } else {
-        println!("skipped: {} is not there (the team's shared data)", path.display());
-        None
-    }
+    hpr_testing::shared_data("rocketpy/data/weather")
 }
 
 /// Each of the five files, a site inside its grid and a time inside its span.

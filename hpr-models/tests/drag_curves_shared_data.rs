@@ -10,13 +10,7 @@ use std::path::{Path, PathBuf};
 use hpr_models::drag::{read_drag_curve_csv, read_drag_curve_csv_any_order, DragTable};
 
 fn rockets_dir() -> Option<PathBuf> {
-    let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/rocketpy/data/rockets"));
-    if dir.is_dir() {
-        Some(dir.to_path_buf())
-    } else {
-        println!("skipped: {} is absent (the shared data lives beside the repository)", dir.display());
-        None
-    }
+    hpr_testing::shared_data("rocketpy/data/rockets")
 }
 
 #[test]

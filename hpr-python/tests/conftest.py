@@ -1,6 +1,7 @@
 """What the package's tests share: the page's first rocket and its site, built as the page builds
-them (A first flight)."""
+them (A first flight); where the team's shared data is, and when recorded outputs are rewritten."""
 
+import os
 import pathlib
 
 import pytest
@@ -8,6 +9,31 @@ import pytest
 import hpr
 
 REPOSITORY = pathlib.Path(__file__).resolve().parents[2]
+# The third-party files some tests read: $HPR_SHARED_DATA, else shared/data beside the repository.
+SHARED_DATA = pathlib.Path(os.environ.get("HPR_SHARED_DATA") or REPOSITORY.parent / "shared" / "data")
+SKIPPED_FOR_SHARED_DATA = "(the shared data)"
+
+
+def shared_data(relative):
+    """`relative` inside the shared data, or the test skipped saying that it is not there."""
+    path = SHARED_DATA / relative
+    if not path.exists():
+        pytest.skip(f"{path} is not there {SKIPPED_FOR_SHARED_DATA}")
+    return path
+
+
+def bless():
+    """Whether the tests rewrite their recorded outputs (HPR_BLESS set) rather than compare."""
+    return "HPR_BLESS" in os.environ
+
+
+def pytest_runtest_logreport(report):
+    """A test skipped for want of the shared data is logged where HPR_SKIP_LOG says, as the Rust
+    tests log theirs, so scripts/test.sh can count them."""
+    log = os.environ.get("HPR_SKIP_LOG")
+    if log and report.skipped and SKIPPED_FOR_SHARED_DATA in str(report.longrepr):
+        with open(log, "a", encoding="utf-8") as file:
+            file.write(f"{report.nodeid}: {report.longrepr[2] if isinstance(report.longrepr, tuple) else report.longrepr}\n")
 
 
 def first_rocket(**mass_options):

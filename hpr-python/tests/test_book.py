@@ -3,15 +3,16 @@ page runs them and held to what our code printed when they were recorded (tests/
 
 Each chain is one session: the scripts run one after the other in one namespace, as the page's
 "continuing from above" reads. To record the outputs again after a deliberate change, run
-pytest with HPR_RECORD_BOOK=1 and review the diff of the .out files.
+pytest with HPR_BLESS=1 and review the diff of the .out files.
 """
 
 import contextlib
 import io
-import os
 import pathlib
 
 import pytest
+
+from conftest import bless
 
 BOOK = pathlib.Path(__file__).resolve().parent / "book"
 REPOSITORY = pathlib.Path(__file__).resolve().parents[2]
@@ -49,6 +50,6 @@ def test_the_books_examples_print_what_they_printed(chain, monkeypatch):
     printed = run_chain(scripts)
     for script, text in zip(scripts, printed):
         expected_path = BOOK / f"{script}.out"
-        if os.environ.get("HPR_RECORD_BOOK") == "1":
+        if bless():
             expected_path.write_text(text)
         assert text == expected_path.read_text(), f"{script}.py printed something else"

@@ -1,14 +1,12 @@
 """hpr.DragTable: rows, RocketPy's CSV files, and the argument checks."""
 
 import os
-import pathlib
 
 import pytest
 
 import hpr
+from conftest import shared_data
 
-SHARED_DATA = pathlib.Path(__file__).resolve().parents[3] / "shared" / "data"
-CALISTO = SHARED_DATA / "rocketpy" / "data" / "rockets" / "calisto"
 
 
 def test_a_table_interpolates_between_rows_and_holds_beyond():
@@ -91,10 +89,9 @@ def test_from_csv_names_the_bad_line(tmp_path):
 
 
 def test_rocketpys_calisto_curves_shared_data():
-    if not CALISTO.is_dir():
-        pytest.skip(f"{CALISTO} is absent: the shared data isn't beside the repository")
-    table = hpr.DragTable.from_csv(CALISTO / "powerOffDragCurve.csv", CALISTO / "powerOnDragCurve.csv")
+    calisto = shared_data("rocketpy/data/rockets/calisto")
+    table = hpr.DragTable.from_csv(calisto / "powerOffDragCurve.csv", calisto / "powerOnDragCurve.csv")
     assert table.has_power_on
-    first_off = [float(x) for x in (CALISTO / "powerOffDragCurve.csv").read_text().split()[0].split(",")]
+    first_off = [float(x) for x in (calisto / "powerOffDragCurve.csv").read_text().split()[0].split(",")]
     assert table.cd0(first_off[0]) == first_off[1]
-    assert os.path.exists(CALISTO / "powerOnDragCurve.csv")
+    assert os.path.exists(calisto / "powerOnDragCurve.csv")

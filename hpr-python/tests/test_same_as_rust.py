@@ -12,10 +12,9 @@ import subprocess
 import pytest
 
 import hpr
-from conftest import REPOSITORY, first_rocket
+from conftest import REPOSITORY, first_rocket, shared_data
 
 CALISTO = REPOSITORY / "validation" / "designs" / "rocketpy-calisto-tests-motor-at-minus-1.373.json"
-SHARED_DATA = REPOSITORY.parent / "shared" / "data"
 
 
 def hpr_command():
@@ -52,9 +51,7 @@ def test_a_design_flown_from_its_json_is_the_same_bit_for_bit(tmp_path):
 
 
 def test_calisto_with_rocketpys_drag_is_the_same_bit_for_bit_shared_data():
-    curves = SHARED_DATA / "rocketpy" / "data" / "rockets" / "calisto"
-    if not curves.is_dir():
-        pytest.skip(f"{curves} is absent: the shared data isn't beside the repository")
+    curves = shared_data("rocketpy/data/rockets/calisto")
     off, on = curves / "powerOffDragCurve.csv", curves / "powerOnDragCurve.csv"
     calisto = hpr.Rocket.from_file(CALISTO, recovery=True)
     site = hpr.Environment(32.990254, -106.974998, 1400.0)

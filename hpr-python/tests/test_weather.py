@@ -5,16 +5,13 @@ import pathlib
 import pytest
 
 import hpr
-from conftest import REPOSITORY, first_rocket
+from conftest import REPOSITORY, bless, first_rocket, shared_data
 
-WEATHER = REPOSITORY.parent / "shared" / "data" / "rocketpy" / "data" / "weather"
-BELLA_LUI = WEATHER / "bella_lui_weather_data_ERA5.nc"
+BELLA_LUI = "rocketpy/data/weather/bella_lui_weather_data_ERA5.nc"
 
 
 def bella_lui(**extra):
-    if not BELLA_LUI.exists():
-        pytest.skip(f"{BELLA_LUI} is absent: the shared data isn't beside the repository")
-    return hpr.Environment(47.213476, 9.003336, 407.0, weather=BELLA_LUI, time="2020-02-22T13:00Z", **extra)
+    return hpr.Environment(47.213476, 9.003336, 407.0, weather=shared_data(BELLA_LUI), time="2020-02-22T13:00Z", **extra)
 
 
 def test_an_era5_day_flies_and_says_its_air_shared_data():
@@ -33,14 +30,13 @@ def test_an_era5_day_flies_and_says_its_air_shared_data():
 
 
 def test_weather_errors_name_the_file_and_what_was_expected_shared_data():
-    if not BELLA_LUI.exists():
-        pytest.skip(f"{BELLA_LUI} is absent: the shared data isn't beside the repository")
+    era5 = shared_data(BELLA_LUI)
     with pytest.raises(hpr.HprError, match=r"the time 2021-01-01T00:00Z is outside the file's, from 2020-02-22T00:00Z to 2020-02-22T18:00Z"):
-        hpr.Environment(47.2, 9.0, 407.0, weather=BELLA_LUI, time="2021-01-01T00:00Z")
+        hpr.Environment(47.2, 9.0, 407.0, weather=era5, time="2021-01-01T00:00Z")
     with pytest.raises(hpr.HprError, match=r"latitude 40° is outside the file's grid, from 48° to 46°"):
-        hpr.Environment(40.0, 9.0, 407.0, weather=BELLA_LUI, time="2020-02-22T13:00Z")
+        hpr.Environment(40.0, 9.0, 407.0, weather=era5, time="2020-02-22T13:00Z")
     with pytest.raises(hpr.HprError, match="give the launch time"):
-        hpr.Environment(47.2, 9.0, 407.0, weather=BELLA_LUI)
+        hpr.Environment(47.2, 9.0, 407.0, weather=era5)
     with pytest.raises(hpr.HprError, match="ensemble member 3 asked for, but the file holds 1"):
         bella_lui(ensemble_member=3)
 
@@ -59,19 +55,17 @@ def test_a_file_that_is_not_weather_is_refused(tmp_path: pathlib.Path):
 
 def test_the_weather_chapters_example_prints_what_it_printed_shared_data(monkeypatch):
     """docs/src/weather.md includes tests/book/weather_day.py and what it printed (weather_day.out);
-    HPR_RECORD_BOOK=1 records it again."""
+    HPR_BLESS=1 records it again."""
     import contextlib
     import io
-    import os
 
-    if not BELLA_LUI.exists():
-        pytest.skip(f"{BELLA_LUI} is absent: the shared data isn't beside the repository")
+    shared_data(BELLA_LUI)
     monkeypatch.chdir(REPOSITORY)
     book = REPOSITORY / "hpr-python" / "tests" / "book"
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
         exec(compile((book / "weather_day.py").read_text(), str(book / "weather_day.py"), "exec"), {"__name__": "__book__"})
     expected = book / "weather_day.out"
-    if os.environ.get("HPR_RECORD_BOOK") == "1":
+    if bless():
         expected.write_text(out.getvalue())
     assert out.getvalue() == expected.read_text()

@@ -35,7 +35,7 @@ fn quotes(page: &str) -> Vec<(String, String, std::ops::Range<usize>)> {
 
 #[test]
 fn the_books_quotes_equal_the_reports_they_quote() {
-    let bless = std::env::var_os("HPR_BLESS").is_some();
+    let bless = hpr_testing::bless();
     let pages = ["docs/src/accuracy.md"];
     let mut checked = 0;
     for page_path in pages {

@@ -14,7 +14,7 @@ const RECORD_MISSING_AT_MOST: usize = 1;
 fn shared_data_present() -> bool {
     let present = rocketpy_data_dir().is_dir();
     if !present {
-        println!("skipped: RocketPy's data files are not at {}", rocketpy_data_dir().display());
+        hpr_testing::skip(&format!("RocketPy's data files are not at {}", rocketpy_data_dir().display()));
     }
     present
 }
@@ -27,7 +27,7 @@ fn shared_data_the_report_and_the_designs_are_what_the_code_makes() {
     let (suite, rows) = rows().unwrap();
     let report = markdown(&suite, &rows);
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/reports/real-flights.md");
-    if std::env::var_os("HPR_BLESS").is_some() {
+    if hpr_testing::bless() {
         std::fs::write(path, &report).unwrap();
     }
     let committed = std::fs::read_to_string(path).unwrap();

@@ -16,13 +16,7 @@ const WIND_TOLERANCE_M_S: f64 = 0.05;
 const APOGEE_TOLERANCE: f64 = 5e-3;
 
 fn shared_weather() -> Option<PathBuf> {
-    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/rocketpy/data/weather"));
-    if path.is_dir() {
-        Some(path)
-    } else {
-        println!("skipped: {} is not there (the team's shared data)", path.display());
-        None
-    }
+    hpr_testing::shared_data("rocketpy/data/weather")
 }
 
 #[test]
@@ -95,7 +89,7 @@ fn air_wind_and_apogee_agree_with_rocketpy_on_the_same_era5_days_shared_data() {
         assert!(apogee <= APOGEE_TOLERANCE, "{day}: apogee {apogee_m} m against RocketPy's {rocketpy_m} m");
     }
     let path = validation_dir().join("reports/rocketpy-weather.md");
-    if std::env::var_os("HPR_BLESS").is_some() {
+    if hpr_testing::bless() {
         std::fs::write(&path, &report).unwrap();
     } else {
         let recorded = std::fs::read_to_string(&path).unwrap_or_default();

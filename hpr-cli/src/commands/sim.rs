@@ -403,11 +403,8 @@ mod tests {
 
     #[test]
     fn openrockets_pods_and_rail_buttons_meet_their_issues_shared_data() {
-        let examples = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/openrocket/examples");
-        if !Path::new(examples).is_dir() {
-            println!("skipped: {examples} is not there");
-            return;
-        }
+        let Some(examples) = hpr_testing::shared_data("openrocket/examples") else { return };
+        let examples = examples.display();
         let issues_of = |file: &str| -> serde_json::Value {
             let path = format!("{examples}/{file}");
             let record: serde_json::Value = serde_json::from_str(&execute(&args(&[&path, "--json"])).unwrap()).unwrap();

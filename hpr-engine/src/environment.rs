@@ -120,7 +120,7 @@ impl Environment {
     /// `vertical`, `vertical_taylor` or `constant` (9.806 65 m/s²), or any other registered one
     /// (any case, a space or hyphen for the underscore).
     pub fn with_gravity(self, name: &str) -> Result<Self> {
-        let normalised = name.trim().to_lowercase().replace([' ', '-'], "_");
+        let normalised = hpr_models::normalise_choice(name);
         let names = model_names(ModelKind::Gravity);
         if !names.contains(&normalised.as_str()) {
             return Err(HprError::invalid(format!("gravity must be one of {}, got `{name}`", names.join(", "))));

@@ -19,12 +19,14 @@
 //! the files it names: a drag table, and each motor's thrust curve as CSV for people to read.
 
 use std::io::{Cursor, Read, Write};
+use std::sync::Arc;
 
-use hpr_api::{HprError, Result};
+use hpr_api::{Drag, HprError, Result};
+use hpr_engine::rocket::Rocket;
+use hpr_models::drag::{ConstantDrag, DragTable};
+use serde::{Deserialize, Serialize};
 
 use crate::size_limit::{read_within, InputKind};
-use hpr_engine::rocket::Rocket;
-use serde::{Deserialize, Serialize};
 
 /// The format's name, written first.
 pub const HPR_FORMAT: &str = "hpr";
@@ -93,6 +95,20 @@ pub struct LoadedDesign {
     pub cd_override: Option<f64>,
     /// A drag table the file carries (CSV text, Mach and C_D0 columns), with its entry name.
     pub drag_table: Option<(String, String)>,
+}
+
+impl LoadedDesign {
+    /// The drag the file sets for its flights in place of hpr's own: its drag table if it carries
+    /// one, else its whole-rocket C_D0 override, else `None`.
+    pub fn drag(&self) -> Result<Option<Arc<dyn Drag>>> {
+        if let Some((name, text)) = &self.drag_table {
+            return Ok(Some(Arc::new(DragTable::from_rocketpy_csv(text, name)?)));
+        }
+        match self.cd_override {
+            Some(cd0) => Ok(Some(Arc::new(ConstantDrag::new(cd0)?))),
+            None => Ok(None),
+        }
+    }
 }
 
 #[derive(Serialize, Deserialize)]

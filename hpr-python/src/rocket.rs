@@ -14,7 +14,6 @@ use hpr_engine::rocket::{
     Position, Rocket, TransitionOptions, TubeOptions,
 };
 use hpr_formats::from_file::{rocket_from_file, FromFileOptions};
-use hpr_models::drag::{ConstantDrag, DragTable};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use serde::{Deserialize, Serialize};
@@ -126,7 +125,7 @@ impl PyRocket {
         let motor_override = motor.map(|m| engine_motor(&m)).transpose()?;
         let options = FromFileOptions { configuration, recovery, motor_override };
         let loaded = rocket_from_file(&path, &options).py()?;
-        let file_drag = design_drag(&loaded.cd_override, &loaded.drag_table)?;
+        let file_drag = loaded.drag().py()?;
         let configuration = loaded.source.configuration.clone();
         Ok(Self { inner: loaded.rocket, file_drag, configuration })
     }
@@ -646,18 +645,6 @@ impl PyRocket {
             self.inner.diameter_m(),
             if motors.is_empty() { "none".to_owned() } else { motors.join(" + ") }
         )
-    }
-}
-
-/// The drag a design file sets: a drag table it carries (CSV text, with its entry's name), or
-/// a whole-rocket C_D0 override, as `hpr sim` flies them.
-fn design_drag(cd_override: &Option<f64>, table: &Option<(String, String)>) -> PyResult<Option<Arc<dyn Drag>>> {
-    if let Some((name, text)) = table {
-        return Ok(Some(Arc::new(DragTable::from_rocketpy_csv(text, name).py()?)));
-    }
-    match cd_override {
-        Some(cd0) => Ok(Some(Arc::new(ConstantDrag::new(*cd0).py()?))),
-        None => Ok(None),
     }
 }
 

@@ -7,7 +7,9 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use hpr_api::Result;
-use hpr_formats::from_file::{motor_from_name_or_file, rocket_from_file, write_design_file, FromFileOptions};
+use hpr_formats::from_file::{rocket_from_file, write_design_file};
+
+use super::reading::ReadingArgs;
 
 /// `hpr convert`'s arguments.
 #[derive(Debug, Clone, clap::Args)]
@@ -16,25 +18,14 @@ pub struct ConvertArgs {
     pub input: PathBuf,
     /// The file to write: `.hpr`, `.hprz` or `.json`.
     pub output: PathBuf,
-    /// The motor configuration to convert (an `.ork`'s name, id or number); the file's default.
-    #[arg(long)]
-    pub config: Option<String>,
-    /// A motor in place of the design's: a catalogue name (`H128W-10`) or a `.eng`/`.rse` file.
-    #[arg(long)]
-    pub motor: Option<String>,
-    /// Leave out the parachutes and streamers the design file stores.
-    #[arg(long = "no-recovery")]
-    pub no_recovery: bool,
+    /// Which configuration, motor and recovery to read the design with.
+    #[command(flatten)]
+    pub reading: ReadingArgs,
 }
 
 /// Converts, returning what to print.
 pub fn run(args: &ConvertArgs) -> Result<String> {
-    let motor_override = match &args.motor {
-        Some(name) => Some(motor_from_name_or_file(name, None)?),
-        None => None,
-    };
-    let options = FromFileOptions { configuration: args.config.clone(), recovery: !args.no_recovery, motor_override };
-    let design = rocket_from_file(&args.input, &options)?;
+    let design = rocket_from_file(&args.input, &args.reading.options()?)?;
     write_design_file(&args.output, &design)?;
     let rocket = &design.rocket;
     let mut out = String::new();
@@ -68,7 +59,7 @@ mod tests {
         let input =
             PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/fixtures/ork/guides/level-1.ork"));
         let output = std::env::temp_dir().join(format!("hpr-convert-test-{}.hpr", std::process::id()));
-        let args = ConvertArgs { input, output: output.clone(), config: None, motor: None, no_recovery: false };
+        let args = ConvertArgs { input, output: output.clone(), reading: ReadingArgs::default() };
         let printed = run(&args).unwrap();
         assert!(printed.contains("hpr level 1 (ork configuration [H128W-6])"), "{printed}");
         assert!(printed.contains("1 recovery devices"), "{printed}");
@@ -81,7 +72,11 @@ mod tests {
             chapter.contains(&format!("$ hpr convert validation/fixtures/ork/guides/level-1.ork level-1.hpr\n{shown}")),
             "{shown}"
         );
-        let back = rocket_from_file(&output, &FromFileOptions { recovery: true, ..Default::default() }).unwrap();
+        let back = rocket_from_file(
+            &output,
+            &hpr_formats::from_file::FromFileOptions { recovery: true, ..Default::default() },
+        )
+        .unwrap();
         assert_eq!(back.rocket.parachute_devices().len(), 1);
         std::fs::remove_file(&output).unwrap();
     }
@@ -90,7 +85,7 @@ mod tests {
     fn an_output_of_another_kind_is_refused() {
         let input =
             PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/fixtures/ork/guides/level-1.ork"));
-        let args = ConvertArgs { input, output: "out.txt".into(), config: None, motor: None, no_recovery: false };
+        let args = ConvertArgs { input, output: "out.txt".into(), reading: ReadingArgs::default() };
         assert_eq!(
             run(&args).unwrap_err().to_string(),
             "expected an output file ending in .hpr, .hprz or .json, found out.txt"

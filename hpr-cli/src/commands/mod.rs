@@ -12,6 +12,7 @@ pub mod motor_table;
 pub mod motors;
 pub mod parquet_export;
 pub mod pictures;
+pub mod reading;
 pub mod setup;
 pub mod sim;
 pub mod solve;

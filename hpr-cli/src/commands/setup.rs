@@ -14,12 +14,13 @@ use hpr_engine::environment::Environment;
 use hpr_engine::flight::{DescentModel, FlightOptions};
 use hpr_engine::rocket::Rocket;
 use hpr_formats::example;
-use hpr_formats::from_file::{motor_from_name_or_file, rocket_from_file, FromFileOptions};
+use hpr_formats::from_file::{motor_from_name_or_file, rocket_from_file};
 use hpr_formats::size_limit::{read_text_file, InputKind};
 use hpr_formats::weather::read_profile;
-use hpr_models::drag::{ConstantDrag, DragTable};
+use hpr_models::drag::DragTable;
 
 use super::model_flag::parse_model_flag;
+use super::reading::ReadingArgs;
 
 /// The rail length a design file flies from when it stores none and no flag gives one, m.
 pub const DEFAULT_RAIL_LENGTH_M: f64 = 1.5;
@@ -30,15 +31,9 @@ pub struct SetupArgs {
     /// A design file: OpenRocket `.ork`, hpr `.hpr`/`.hprz`, or a rocket's JSON; the bundled
     /// example rocket when left out.
     pub file: Option<PathBuf>,
-    /// The motor configuration to fly (an `.ork`'s name, id or number); the file's default.
-    #[arg(long)]
-    pub config: Option<String>,
-    /// A motor in place of the design's: a catalogue name (`H128W-10`) or a `.eng`/`.rse` file.
-    #[arg(long)]
-    pub motor: Option<String>,
-    /// Leave out the parachutes and streamers the design file stores.
-    #[arg(long = "no-recovery")]
-    pub no_recovery: bool,
+    /// Which configuration, motor and recovery to fly the design with.
+    #[command(flatten)]
+    pub reading: ReadingArgs,
     /// The site's latitude, degrees north.
     #[arg(long, allow_negative_numbers = true)]
     pub latitude: Option<f64>,
@@ -117,22 +112,19 @@ impl SetupArgs {
         let (rocket, launch, file_drag, notes, defaults) = match &self.file {
             None => {
                 let mut rocket = example::rocket()?;
-                if let Some(motor) = &self.motor {
+                if let Some(motor) = &self.reading.motor {
                     rocket.set_motor(motor_from_name_or_file(motor, Some(example::DELAY_S))?)?;
                 }
                 (rocket, None, None, Vec::new(), Defaults::example())
             }
             Some(path) => {
-                let motor_override = self.motor.as_deref().map(|m| motor_from_name_or_file(m, None)).transpose()?;
-                let options =
-                    FromFileOptions { configuration: self.config.clone(), recovery: !self.no_recovery, motor_override };
-                let loaded = rocket_from_file(path, &options)?;
-                let drag = file_drag(&loaded.cd_override, &loaded.drag_table)?;
+                let loaded = rocket_from_file(path, &self.reading.options()?)?;
+                let drag = loaded.drag()?;
                 let notes = loaded.rocket.notes().to_vec();
                 (loaded.rocket, loaded.launch, drag, notes, Defaults::design_file())
             }
         };
-        if self.file.is_none() && self.config.is_some() {
+        if self.file.is_none() && self.reading.config.is_some() {
             return Err(HprError::invalid("--config picks a configuration of a design file, and no file was given"));
         }
         let launch = launch.unwrap_or_default();
@@ -233,17 +225,6 @@ fn descent_model(name: &str) -> Result<DescentModel> {
         "integrated" => Ok(DescentModel::Integrated),
         "terminal" => Ok(DescentModel::Terminal),
         other => Err(HprError::invalid(format!("--descent must be `integrated` or `terminal`, got `{other}`"))),
-    }
-}
-
-/// The drag a design file sets: a whole-rocket C_D override, or a drag table it carries.
-fn file_drag(cd_override: &Option<f64>, table: &Option<(String, String)>) -> Result<Option<Arc<dyn Drag>>> {
-    if let Some((name, text)) = table {
-        return Ok(Some(Arc::new(DragTable::from_rocketpy_csv(text, name)?)));
-    }
-    match cd_override {
-        Some(cd0) => Ok(Some(Arc::new(ConstantDrag::new(*cd0)?))),
-        None => Ok(None),
     }
 }
 

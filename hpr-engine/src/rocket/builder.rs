@@ -7,9 +7,10 @@ use std::sync::Arc;
 use hpr_api::{HprError, Recovery, Result};
 
 use super::component::*;
-use super::shape::{normalise_choice, NoseShape, Profile};
+use super::shape::{NoseShape, Profile};
 use super::Rocket;
 use crate::airframe::{Parachute, Trigger};
+use hpr_models::normalise_choice;
 
 /// A built-in material by id, as a part's material.
 pub fn material(id: &str) -> Result<PartMaterial> {

@@ -85,7 +85,7 @@ impl std::str::FromStr for Position {
     type Err = hpr_api::HprError;
 
     fn from_str(text: &str) -> hpr_api::Result<Self> {
-        let wanted = super::shape::normalise_choice(text);
+        let wanted = hpr_models::normalise_choice(text);
         Self::NAMED.iter().find(|(_, name)| *name == wanted).map(|(p, _)| *p).ok_or_else(|| {
             hpr_api::HprError::invalid(format!(
                 "a position must be one of top, middle, bottom, after, from_nose_tip, got `{text}`"
@@ -283,7 +283,7 @@ impl std::str::FromStr for CrossSection {
     type Err = hpr_api::HprError;
 
     fn from_str(text: &str) -> hpr_api::Result<Self> {
-        let wanted = super::shape::normalise_choice(text);
+        let wanted = hpr_models::normalise_choice(text);
         Self::NAMED.iter().find(|(_, name)| *name == wanted).map(|(c, _)| *c).ok_or_else(|| {
             hpr_api::HprError::invalid(format!("a cross-section must be one of square, rounded, airfoil, got `{text}`"))
         })

@@ -51,8 +51,9 @@ pub use component::{
 };
 pub use design::{Design, MountedMotor, RocketOverrides};
 pub use dispersed::DispersedParts;
+pub use hpr_models::normalise_choice;
 pub use outline::PlacedMotor;
-pub use shape::{normalise_choice, NoseShape, Profile};
+pub use shape::{NoseShape, Profile};
 pub use stability::Margin;
 pub use stages::{Ignition, IgnitionEvent, Separation, SeparationEvent, Stage};
 pub use staging::{DroppedBody, StackSegment, Staging};

@@ -82,17 +82,11 @@ impl fmt::Display for NoseShape {
     }
 }
 
-/// Lower case, with spaces and hyphens read as underscores: how every choice given as text is
-/// compared (`"Power Series"`, `"power-series"` and `"power_series"` are one name).
-pub fn normalise_choice(text: &str) -> String {
-    text.trim().to_lowercase().replace([' ', '-'], "_")
-}
-
 impl FromStr for NoseShape {
     type Err = HprError;
 
     fn from_str(text: &str) -> Result<Self> {
-        let wanted = normalise_choice(text);
+        let wanted = hpr_models::normalise_choice(text);
         Self::ALL.into_iter().find(|shape| shape.name() == wanted).ok_or_else(|| {
             let names: Vec<_> = Self::ALL.iter().map(|shape| shape.name()).collect();
             HprError::invalid(format!("a shape must be one of {}, got `{text}`", names.join(", ")))

@@ -42,7 +42,7 @@ impl std::str::FromStr for IgnitionEvent {
     type Err = hpr_api::HprError;
 
     fn from_str(text: &str) -> hpr_api::Result<Self> {
-        let wanted = super::shape::normalise_choice(text);
+        let wanted = hpr_models::normalise_choice(text);
         Self::NAMED.iter().find(|(_, name)| *name == wanted).map(|(e, _)| *e).ok_or_else(|| {
             hpr_api::HprError::invalid(format!(
                 "a motor's ignition must be one of launch, burnout_below, ejection_below, got `{text}`"
@@ -109,7 +109,7 @@ impl std::str::FromStr for SeparationEvent {
     type Err = hpr_api::HprError;
 
     fn from_str(text: &str) -> hpr_api::Result<Self> {
-        let wanted = super::shape::normalise_choice(text);
+        let wanted = hpr_models::normalise_choice(text);
         Self::NAMED.iter().find(|(_, name)| *name == wanted).map(|(e, _)| *e).ok_or_else(|| {
             hpr_api::HprError::invalid(format!(
                 "a stage's separation must be one of never, launch, ignition, burnout, ejection, upper_ignition, got `{text}`"

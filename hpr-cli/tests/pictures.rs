@@ -143,11 +143,7 @@ fn mc_writes_its_pictures_maps_and_parquet() {
 
 #[test]
 fn every_openrocket_example_that_flies_is_drawn_plotted_and_mapped_shared_data() {
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/openrocket/examples");
-    if !examples.is_dir() {
-        println!("skipped: {} is not there (the team's shared data)", examples.display());
-        return;
-    }
+    let Some(examples) = hpr_testing::shared_data("openrocket/examples") else { return };
     let files = hpr_formats::ork::ork_files_under(&examples);
     let mut flown = 0;
     for file in &files {

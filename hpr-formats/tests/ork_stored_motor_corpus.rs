@@ -5,8 +5,6 @@
 
 #![allow(clippy::unwrap_used)] // tests may unwrap: a failure is the message
 
-use std::path::PathBuf;
-
 use hpr_api::HprError;
 use hpr_formats::ork::{all_motors_lit_at_launch, read_ork_file, rocket_from_ork, OrkFlightOptions, MISSING_MOTOR};
 

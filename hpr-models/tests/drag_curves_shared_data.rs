@@ -5,7 +5,7 @@
 // Test code: a failed unwrap is a failed test.
 #![allow(clippy::unwrap_used)]
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use hpr_models::drag::{read_drag_curve_csv, read_drag_curve_csv_any_order, DragTable};
 

@@ -17,7 +17,7 @@ fn folder() -> PathBuf {
 
 fn check(name: &str, svg: &str) {
     let path = folder().join(name);
-    if std::env::var_os("HPR_BLESS").is_some() {
+    if hpr_testing::bless() {
         std::fs::create_dir_all(folder()).unwrap();
         std::fs::write(&path, svg).unwrap();
     }

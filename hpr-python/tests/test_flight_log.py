@@ -4,9 +4,8 @@ drag scale that matches it (hpr_formats::flight_log, as `hpr compare DESIGN LOG 
 import pytest
 
 import hpr
-from conftest import REPOSITORY, first_rocket
+from conftest import REPOSITORY, first_rocket, shared_data
 
-SHARED_ROCKETPY = REPOSITORY.parent / "shared" / "data" / "rocketpy" / "data"
 FOOT_M = 0.3048
 
 
@@ -77,9 +76,7 @@ def test_a_log_without_its_column_says_which_it_found(tmp_path):
 
 
 def test_shared_data_bella_luis_log_is_compared_and_fitted():
-    log_path = SHARED_ROCKETPY / "rockets" / "EPFL_Bella_Lui" / "bella_lui_flight_data_filtered.csv"
-    if not log_path.exists():
-        pytest.skip(f"RocketPy's data is not at {SHARED_ROCKETPY}")
+    log_path = shared_data("rocketpy/data/rockets/EPFL_Bella_Lui/bella_lui_flight_data_filtered.csv")
     rocket = hpr.Rocket.from_file(REPOSITORY / "validation" / "real-flights" / "bella-lui.hpr")
     site = hpr.Environment(47.213476, 9.003336, 407.0)
     log = hpr.FlightLog.from_csv(log_path, "time aprox (s)", "z (m)", "m")

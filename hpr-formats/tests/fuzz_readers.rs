@@ -200,11 +200,7 @@ fn shared_files(folder: &Path, extension: &str, count: usize) -> Vec<PathBuf> {
 
 #[test]
 fn mutated_shared_data_files_get_an_answer_or_a_clean_error_shared_data() {
-    let shared = Path::new(REPOSITORY).join("../shared/data");
-    if !shared.is_dir() {
-        println!("skipped: {} is absent, so there are no third-party seeds", shared.display());
-        return;
-    }
+    let Some(shared) = hpr_testing::shared_data("") else { return };
     hpr_models::link();
     let mut seeds = Vec::new();
     for (extension, count) in [("eng", 4), ("rse", 4), ("ork", 4), ("csv", 4)] {

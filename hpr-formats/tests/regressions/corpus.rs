@@ -96,7 +96,7 @@ fn cases() -> Vec<PathBuf> {
 #[test]
 fn every_case_of_the_corpus_gets_its_outcome() {
     hpr_models::link();
-    let bless = std::env::var_os("HPR_BLESS").is_some();
+    let bless = hpr_testing::bless();
     let cases = cases();
     assert!(cases.len() >= 5, "the corpus should hold its cases, found {}", cases.len());
     let mut wrong = Vec::new();

@@ -48,13 +48,7 @@ pub fn rocket() -> Result<Rocket> {
     let mut rocket = Rocket::new("My 54 mm rocket", 0.0563)?;
     rocket.add_nose(NoseShape::Ogive, 0.22, "abs", NoseOptions { wall_m: Some(0.0015), ..Default::default() })?;
     rocket.add_tube(0.9, 0.00115, "kraft_phenolic", TubeOptions::default())?;
-    rocket.add_motor_tube(
-        0.2,
-        0.029,
-        0.001,
-        "kraft_phenolic",
-        MotorTubeOptions { overhang_m: 0.005, ..Default::default() },
-    )?;
+    add_motor_mount(&mut rocket)?;
     rocket.add_fins(
         3,
         FinOptions {
@@ -71,13 +65,28 @@ pub fn rocket() -> Result<Rocket> {
             ..Default::default()
         },
     )?;
-    let h54 = crate::catalog::find_motor("H54")?;
-    rocket.set_motor(Motor::new(Arc::new(h54), Some(DELAY_S))?.with_catalog_name("H54"))?;
+    rocket.set_motor(h54(Some(DELAY_S))?)?;
     rocket.add_parachute(
         "parachute",
         ParachuteOptions { diameter_m: Some(0.9), trigger: "motor_delay".into(), ..Default::default() },
     )?;
     Ok(rocket)
+}
+
+/// The 29 mm motor tube both of the example's stages carry, 5 mm out of the aft end.
+fn add_motor_mount(rocket: &mut Rocket) -> Result<usize> {
+    rocket.add_motor_tube(
+        0.2,
+        0.029,
+        0.001,
+        "kraft_phenolic",
+        MotorTubeOptions { overhang_m: 0.005, ..Default::default() },
+    )
+}
+
+/// The bundled catalogue's H54, with an ejection delay or none.
+fn h54(delay_s: Option<f64>) -> Result<Motor> {
+    Ok(Motor::new(Arc::new(crate::catalog::find_motor("H54")?), delay_s)?.with_catalog_name("H54"))
 }
 
 /// The example's site, with its wind.
@@ -111,13 +120,7 @@ pub fn two_stage_rocket() -> Result<Rocket> {
     )?;
     rocket.add_stage("booster")?;
     rocket.add_tube(BOOSTER_TUBE_M, 0.00115, "kraft_phenolic", TubeOptions::default())?;
-    rocket.add_motor_tube(
-        0.2,
-        0.029,
-        0.001,
-        "kraft_phenolic",
-        MotorTubeOptions { overhang_m: 0.005, ..Default::default() },
-    )?;
+    add_motor_mount(&mut rocket)?;
     rocket.add_fins(
         3,
         FinOptions {
@@ -125,8 +128,7 @@ pub fn two_stage_rocket() -> Result<Rocket> {
             ..FinOptions::trapezoidal(0.12, 0.05, 0.055, 0.06, 0.003175, "birch_plywood")
         },
     )?;
-    let h54 = crate::catalog::find_motor("H54")?;
-    rocket.set_motor(Motor::new(Arc::new(h54), None)?.with_catalog_name("H54"))?;
+    rocket.set_motor(h54(None)?)?;
     rocket.add_parachute(
         "booster chute",
         ParachuteOptions { diameter_m: Some(0.6), trigger: "apogee".into(), ..Default::default() },

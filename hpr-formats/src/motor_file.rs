@@ -83,7 +83,7 @@ pub fn decode_text(bytes: &[u8]) -> String {
 /// points share a time, only the last one written kept. A file's step (two thrusts at one
 /// time) thus becomes the value after the step; the implied `(0, 0)` point is added by the
 /// motor itself. The same clean-up as OpenRocket's loaders make, by other rules for the
-/// shared times (openrocket.md §5.2).
+/// shared times (OpenRocket reference §3.1).
 pub(crate) fn tidy_points(points: &mut Vec<[f64; 2]>) {
     points.sort_by(|a, b| a[0].total_cmp(&b[0]));
     let mut tidy: Vec<[f64; 2]> = Vec::with_capacity(points.len());

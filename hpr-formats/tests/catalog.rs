@@ -265,7 +265,7 @@ fn openrockets_stored_digests_name_our_curves_shared_data() {
         }
     }
     println!("{} of {} stored digests match:\n{}", matched.len(), stored.len(), matched.join("\n"));
-    // openrocket.md §5.3: the copied files hold 25 of the 29 (motor, digest) pairs of the
+    // OpenRocket reference §3.2: the copied files hold 25 of the 29 (motor, digest) pairs of the
     // examples; Estes A10, a second Estes A8 curve and Quest's C12 and D16 are not among them.
     assert_eq!(matched.len(), 25, "{matched:#?}");
     let unmatched: Vec<&str> = stored

@@ -91,7 +91,7 @@ fn openrocket_examples_lit_at_launch_fly_or_are_refused_by_name_shared_data() {
                     assert!(message.contains("line "), "a refusal names the part and its line: {message}");
                     refused += 1;
                 }
-                // Quest's C12 and D16 have no public curve (openrocket.md §5.3).
+                // Quest's C12 and D16 have no public curve (OpenRocket reference §3.2).
                 Err(HprError::NotFound(message)) => {
                     assert!(message.contains("not there: Quest"), "only Quest's motors are missing: {message}");
                     refused += 1;

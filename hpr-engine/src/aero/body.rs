@@ -120,7 +120,7 @@ impl BodySection {
 ///
 /// Below Mach 0.05 and above 45° (a rocket nearly at rest, or tumbling slowly) OpenRocket fades
 /// it by (M/0.05)², so a rocket leaving the pad sideways in a wind is not thrown by it
-/// (openrocket.md §7.1); so does hpr.
+/// (Physics reference §4.4); so does hpr.
 pub fn body_lift_cn_alpha(plan_area_m2: f64, reference_area_m2: f64, alpha_rad: f64, mach: f64) -> f64 {
     body_lift_cn_alpha_given_sin(plan_area_m2, reference_area_m2, alpha_rad, alpha_rad.abs().sin(), mach)
 }

@@ -259,7 +259,7 @@ fn rounded_leading_edge_cd(mach: f64) -> f64 {
 }
 
 /// A launch lug's drag area C_D·A, m², as OpenRocket's `TubeCalc` models an open tube in the
-/// flow (openrocket.md §7.2): the frontal annulus as a bluff ring, `0.7 (C_stag + C_base)`,
+/// flow (Physics reference §5.3): the frontal annulus as a bluff ring, `0.7 (C_stag + C_base)`,
 /// plus the pressure drop of the air driven through the bore, taken at the free-stream speed,
 /// `Δp/q = f l/d` (Darcy–Weisbach) on the bore's area, with the friction factor `f = 64/Re`
 /// when laminar (Re < 2300) and Swamee–Jain's explicit fit to Colebrook's equation,

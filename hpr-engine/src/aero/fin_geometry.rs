@@ -3,7 +3,7 @@
 //!
 //! Any outline (trapezoid, ellipse, free-form) is a polygon in the fin's plane, `x` aft of the
 //! root's leading edge and `y` out from the body surface. Integrals run over span-wise strips, as
-//! OpenRocket's `FinSetCalc` does (openrocket.md §7.1): at a height `y` the chord `c(y)` is the
+//! OpenRocket's `FinSetCalc` does (Physics reference §4.2): at a height `y` the chord `c(y)` is the
 //! total length of the outline's crossing with the line at that height, and its leading edge the
 //! first crossing. Strip edges fall on every vertex's height and two-point Gauss–Legendre
 //! quadrature is used inside each strip, so polynomials of degree three in `y` (every integral

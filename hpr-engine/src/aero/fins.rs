@@ -8,11 +8,11 @@ use super::fin_geometry::FinGeometry;
 /// Ratio of specific heats of air, for Busemann's coefficients.
 const GAMMA_AIR: f64 = 1.4;
 /// The subsonic formula's upper Mach bound and the supersonic theory's lower one
-/// (OpenRocket's `FinSetCalc`, openrocket.md §7.1).
+/// (OpenRocket's `FinSetCalc`, Physics reference §4.3).
 const SUBSONIC_END: f64 = 0.9;
 const SUPERSONIC_START: f64 = 1.5;
 /// Where the fin's centre of pressure leaves the quarter chord, and where the supersonic
-/// formula takes over (openrocket.md §7.1).
+/// formula takes over (Physics reference §4.3).
 const CP_QUARTER_CHORD_END: f64 = 0.5;
 const CP_SUPERSONIC_START: f64 = 2.0;
 

@@ -22,7 +22,7 @@ pub mod nose_pressure;
 pub const VALIDATED_MACH_LIMIT: f64 = 0.8;
 
 /// Prandtl–Glauert's β = √(1 − M²) below Mach 1 and √(M² − 1) above, floored at 0.25 as
-/// OpenRocket floors it near Mach 1 (openrocket.md §7.1).
+/// OpenRocket floors it near Mach 1 (Physics reference §4.3).
 pub fn beta(mach: f64) -> f64 {
     (1.0 - mach * mach).abs().sqrt().max(0.25)
 }

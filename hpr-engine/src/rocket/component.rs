@@ -25,7 +25,7 @@
 //! | launch lug, rail button | [`LaunchLug`], [`RailButton`] |
 //! | mass component, shock cord, parachute, streamer (as mass) | [`MassPart`] with its [`MassKind`] and packed length and radius |
 //! | `overridemass`, `overridecg`, `overridesubcomponents`, `overridecd` | [`Overrides`] (the CG aft of the part's own forward end) |
-//! | finish | each outside part's `roughness_m` (OpenRocket's table in openrocket.md §4.2) |
+//! | finish | each outside part's `roughness_m` (OpenRocket's table, OpenRocket reference §2.2) |
 //!
 //! Positions: an attached part may give its forward end aft of the nose tip directly with
 //! [`Position::FromNoseTip`], which spares a reader OpenRocket's nested relative positions.
@@ -35,7 +35,7 @@ use serde::{Deserialize, Serialize};
 use super::shape::Profile;
 
 /// The roughness OpenRocket calls "regular paint", 60 µm (its `ExternalComponent.Finish`
-/// `normal`; openrocket.md §4.2): the default finish of every outside part.
+/// `normal`; OpenRocket reference §2.2): the default finish of every outside part.
 pub const REGULAR_PAINT_ROUGHNESS_M: f64 = 60e-6;
 
 /// A material by its name and bulk density.
@@ -269,7 +269,7 @@ impl CrossSection {
         [(CrossSection::Square, "square"), (CrossSection::Rounded, "rounded"), (CrossSection::Airfoil, "airfoil")];
 
     /// The fraction of the plate's volume the section fills: 1.00, 0.99, 0.85 (OpenRocket's
-    /// `FinSet.CrossSection`, openrocket.md §4.2).
+    /// `FinSet.CrossSection`, OpenRocket reference §2.2).
     pub fn volume_factor(self) -> f64 {
         match self {
             Self::Square => 1.0,

@@ -158,7 +158,7 @@ pub fn find_by_digest(digest: &str) -> Option<&'static CatalogEntry> {
         .or_else(|| motors().iter().filter(|entry| entry.keys.from_corpus).find(with_digest))
 }
 
-/// The motor a design file names, as OpenRocket resolves one (openrocket.md §5.2): the curve
+/// The motor a design file names, as OpenRocket resolves one (OpenRocket reference §3.1): the curve
 /// whose digest is the stored one when the catalogue has it, else the motor its manufacturer
 /// and designation name ([`find_by_manufacturer_and_designation`]).
 pub fn find_for_design(manufacturer: &str, designation: &str, digest: Option<&str>) -> Result<ThrustCurveMotor> {
@@ -171,7 +171,7 @@ pub fn find_for_design(manufacturer: &str, designation: &str, digest: Option<&st
 /// Every motor a design file's manufacturer and designation could stand for, by the rules of
 /// [`find_by_manufacturer_and_designation`], one entry (the preferred curve) per motor, in
 /// catalogue order: empty when none fits. For a reader that takes the first of several with a
-/// warning, as OpenRocket does (openrocket.md §5.2).
+/// warning, as OpenRocket does (OpenRocket reference §3.1).
 pub fn candidates_by_manufacturer_and_designation(manufacturer: &str, designation: &str) -> Vec<&'static CatalogEntry> {
     let pool: Vec<&CatalogEntry> = motors().iter().filter(|entry| made_by(entry, manufacturer)).collect();
     match resolve_corpus_last(&pool, designation) {

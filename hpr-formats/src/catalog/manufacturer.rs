@@ -5,7 +5,7 @@ use super::names::normalise;
 /// Canonical name and the spellings that stand for it. Matching ignores case and anything
 /// but letters and digits, so `RCS/Aerotech`, `rcs-aerotech` and `RCS AeroTech` are one.
 /// The codes are the ones found in ThrustCurve.org's files and OpenRocket's designs and the
-/// aliases OpenRocket accepts (openrocket.md §5.2), gathered into hpr's own table.
+/// aliases OpenRocket accepts (OpenRocket reference §3.1), gathered into hpr's own table.
 const MANUFACTURERS: &[(&str, &[&str])] = &[
     ("AeroTech", &["A", "AT", "AERO", "AEROT", "AEROTECH", "ISP"]),
     ("Cesaroni Technology", &["CES", "CESARONI", "CTI", "CS", "CSR", "PRO38", "ABC", "Cesaroni Technology Inc"]),

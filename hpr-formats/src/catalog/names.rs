@@ -17,7 +17,7 @@ pub fn normalise_designation(text: &str) -> String {
 }
 
 /// The designation without a trailing delay (`-10A`, `-0`, `-P`), and the delay taken off.
-/// OpenRocket takes off `-<digits>` and `-P` the same way (openrocket.md §5.2); the `A` of an
+/// OpenRocket takes off `-<digits>` and `-P` the same way (OpenRocket reference §3.1); the `A` of an
 /// adjustable Cesaroni delay goes with its digits.
 pub fn split_delay(designation: &str) -> (&str, Option<&str>) {
     let trimmed = designation.trim();

@@ -58,7 +58,7 @@ pub struct CatalogRecord {
     /// repository, commit and path (`https://github.com/OWNER/REPO/blob/COMMIT/PATH`).
     pub sources: Vec<String>,
     /// True when OpenRocket's example designs flew this very curve (their stored digest
-    /// matches, openrocket.md §5.2): a look-up prefers it among curves of one motor.
+    /// matches, OpenRocket reference §3.1): a look-up prefers it among curves of one motor.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub flown_in_openrocket_examples: bool,
     /// `[time_s, thrust_n]` points from ignition.

@@ -1,5 +1,5 @@
 //! The stored time series' column names. OpenRocket writes each column under its display name
-//! in the user's language (openrocket.md §6.4); hpr knows English and Portuguese as OpenRocket
+//! in the user's language (OpenRocket reference §4.4); hpr knows English and Portuguese as OpenRocket
 //! 24.12 writes it (the one non-English file of the corpus, `AirumãProgReport2.ork`).
 
 use super::document::DataBranch;

@@ -1,5 +1,5 @@
 //! Choosing a flight configuration and reading what it means: which stages are on, which
-//! motors light at launch, which stages would separate (openrocket.md §2.1, §6.3).
+//! motors light at launch, which stages would separate (OpenRocket reference §1, §4.3).
 
 use hpr_api::{HprError, Result};
 
@@ -179,7 +179,7 @@ fn stage_mounts<'a>(stage: &'a OrkComponent, out: &mut Vec<&'a OrkComponent>) {
 }
 
 /// True when the configuration flies at least one motor and every motor it flies lights at
-/// launch, by OpenRocket's rule (the classification of openrocket.md §2.1).
+/// launch, by OpenRocket's rule (OpenRocket reference §1).
 pub fn all_motors_lit_at_launch(document: &OrkDocument, configuration: &FlightConfiguration) -> bool {
     let stages = numbered_stages(document, Some(configuration));
     let bottom = stages.iter().filter(|s| s.active && s.stage.kind == ComponentKind::Stage).map(|s| s.number).max();

@@ -1,5 +1,5 @@
 //! The `.ork` container: a ZIP archive, a gzip stream or plain XML, told apart by the first
-//! bytes as OpenRocket's own loader does (openrocket.md §6.1), never by the file's extension.
+//! bytes as OpenRocket's own loader does (OpenRocket reference §4.1), never by the file's extension.
 
 use std::io::{Cursor, Read};
 

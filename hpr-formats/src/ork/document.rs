@@ -259,7 +259,7 @@ pub enum MaterialKind {
     Line,
 }
 
-/// A surface finish, with OpenRocket's roughness (openrocket.md §4.2).
+/// A surface finish, with OpenRocket's roughness (OpenRocket reference §2.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Finish {

@@ -3,7 +3,7 @@
 //! [`read_ork_file`] and [`read_ork_bytes`] read any `.ork` OpenRocket writes (ZIP, gzip or
 //! plain XML; format versions 1.0 to 1.11) into an [`OrkDocument`]: hpr's own tree of the
 //! design, its flight configurations and its stored simulations, with every value as the file
-//! has it. The facts about the format are in `shared/reference/openrocket.md` §6; the code is
+//! has it. The facts about the format are in the book's OpenRocket reference §4; the code is
 //! hpr's own.
 //!
 //! ```

@@ -1,5 +1,5 @@
 //! The component tree: one [`OrkComponent`] per component element, read with the legacy
-//! element names as fallbacks (openrocket.md §6.2, §8.2).
+//! element names as fallbacks (OpenRocket reference §4.2).
 
 use hpr_api::Result;
 

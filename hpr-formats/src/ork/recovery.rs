@@ -42,7 +42,7 @@ pub(crate) fn device_trigger(deployment: &Deployment, charge: Option<usize>) -> 
 
 /// OpenRocket's automatic streamer drag coefficient, 0.034·((ρ_s + 0.025)/0.105)·(L + 1)/L,
 /// capped at 0.4, with ρ_s the surface density (kg/m²) and L the strip length (m): Niskanen's
-/// thesis, Appendix C (openrocket.md §7.3). Valid for the paper and plastic strips it was fitted
+/// thesis, Appendix C (OpenRocket reference §5). Valid for the paper and plastic strips it was fitted
 /// to (L from about 0.5 to 2 m).
 pub fn streamer_auto_cd(surface_density_kg_m2: f64, strip_length_m: f64) -> f64 {
     if strip_length_m <= 0.0 {

@@ -1,4 +1,4 @@
-//! OpenRocket's stages, ignition and separation settings as hpr's (openrocket.md §6.3): a
+//! OpenRocket's stages, ignition and separation settings as hpr's (OpenRocket reference §4.3): a
 //! configuration's own block where it has one, else the default; `automatic` ignition is launch
 //! for the bottom stage and for boosters, the ejection charge of the stage below otherwise.
 

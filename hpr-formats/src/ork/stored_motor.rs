@@ -1,9 +1,9 @@
 //! A motor hpr's catalogue lacks, rebuilt from what the design file itself stores.
 //!
-//! An `.ork` names its motor only by manufacturer, designation, digest and size (openrocket.md
-//! §6): a team's own motor, or a commercial one without a public curve, has no thrust curve
+//! An `.ork` names its motor only by manufacturer, designation, digest and size (OpenRocket
+//! reference §3.1): a team's own motor, or a commercial one without a public curve, has no thrust curve
 //! hpr could look up. But a stored simulation of the configuration keeps OpenRocket's time
-//! series (openrocket.md §6.4, `<databranch>`): its `Thrust` column is the motors' thrust as
+//! series (OpenRocket reference §4.4, `<databranch>`): its `Thrust` column is the motors' thrust as
 //! OpenRocket interpolated it from the curve it flew, at its own time steps, and its mass
 //! columns say how heavy the motors were. That is input the file carries, so the motor is
 //! rebuilt from it:
@@ -22,7 +22,7 @@
 //!   bore, which OpenRocket flies without a check, flies at the bore).
 //!
 //! Validity: the curve is OpenRocket's interpolation of the real one, sampled at its steps
-//! (about 0.01 s in the burn) and rounded to about 4 significant figures (openrocket.md §6.4),
+//! (about 0.01 s in the burn) and rounded to about 4 significant figures (OpenRocket reference §4.4),
 //! so a short spike between two steps is cut down and the impulse is that of the samples; the
 //! masses are OpenRocket's. Where several motors fly, the stored columns are their sum; they
 //! are split evenly, so only the same motor in every mount (a cluster, or several mounts of one

@@ -18,7 +18,7 @@ pub struct Finish {
     pub roughness_m: f64,
 }
 
-/// OpenRocket's surface finishes (`ExternalComponent.Finish`; openrocket.md §4.2), roughest
+/// OpenRocket's surface finishes (`ExternalComponent.Finish`; OpenRocket reference §2.2), roughest
 /// first. The roughness is the equivalent sand-grain height ε that OpenRocket's roughness-limited
 /// skin friction C_f = 0.032 (ε/L)^0.2 uses (Niskanen 2009, §3.4); Niskanen's
 /// table gives 5 µm for optimum spray paint, 20 µm for mass-production paint and 500 µm for raw

@@ -99,7 +99,7 @@ pub(super) const MATERIALS: [Material; 15] = [
         MaterialKind::Bulk,
         894.4,
         "PaperProducts",
-        "OpenRocket example designs' material `Paper, spiral kraft glassine, Estes avg, bulk` (openrocket.md section 4.1)",
+        "OpenRocket example designs' material `Paper, spiral kraft glassine, Estes avg, bulk` (hpr's book, OpenRocket reference §2.1)",
         &["kraft_paper", "paper_tube"],
     ),
     hpr(
@@ -108,7 +108,7 @@ pub(super) const MATERIALS: [Material; 15] = [
         MaterialKind::Bulk,
         1250.0,
         "PaperProducts",
-        "OpenRocket example designs' material `Vulcanized Fiber` (openrocket.md section 4.1)",
+        "OpenRocket example designs' material `Vulcanized Fiber` (hpr's book, OpenRocket reference §2.1)",
         &["vulcanized_fibre"],
     ),
     hpr(

@@ -4,7 +4,7 @@ use super::{Material, MaterialKind};
 
 /// Where these densities come from.
 const OPENROCKET: &str = "OpenRocket built-in material database (core database/Databases.java, \
-English names from l10n/messages.properties), as ../shared/reference/openrocket.md section 4.1 lists it";
+English names from l10n/messages.properties), as the book's OpenRocket reference §2.1 lists it";
 
 const fn openrocket(
     id: &'static str,

@@ -2,7 +2,7 @@
 //!
 //! hpr flies one stack: the body parts of the active stages, nose to tail, with every part
 //! inside or on them attached to the body part that holds it, at the position OpenRocket
-//! computes (its top, middle, bottom or absolute rule, `shared/reference/openrocket.md` §6.2).
+//! computes (its top, middle, bottom or absolute rule, OpenRocket reference §4.2).
 //! Masses OpenRocket derives from a part's material (parachutes, shock cords, streamers, rail
 //! buttons, fin tabs and fillets) are computed here the way its documentation states them (§7.3);
 //! every other part's mass is computed by the rocket from its shape and the stored density.
@@ -71,8 +71,8 @@ pub struct OrkFlightDesign {
     pub motors_from_stored_thrust: Vec<String>,
 }
 
-/// OpenRocket's default parachute drag coefficient, used for `cd=auto` (openrocket.md §7.3,
-/// `Parachute` in OpenRocket's core).
+/// OpenRocket's default parachute drag coefficient, used for `cd=auto` (OpenRocket
+/// reference §5).
 pub const OPENROCKET_PARACHUTE_CD: f64 = 0.8;
 
 /// One body part's place: its component index, front, length and inner radius.
@@ -264,7 +264,7 @@ impl<'a> Builder<'a> {
                 packed_radius_m,
                 ..
             } => {
-                // Canopy area times its surface density plus the shroud lines (openrocket.md §7.3).
+                // Canopy area times its surface density plus the shroud lines (OpenRocket reference §5).
                 let surface = component.material.as_ref().map_or(0.0, |m| m.density);
                 let line = line_material.as_ref().map_or(0.0, |m| m.density);
                 let mass = PI * (diameter_m / 2.0).powi(2) * surface + f64::from(*line_count) * line_length_m * line;

@@ -199,7 +199,7 @@ impl<'a> Builder<'a> {
 /// layout of touching tubes (spacing one tube diameter) scaled by OpenRocket's cluster scale.
 /// hpr models a cluster with one radius, which enters only the inertia (parallel axes), so the
 /// RMS radius gives the same inertia as the layout. Geometry worked out here for each of
-/// OpenRocket's 14 layouts (openrocket.md §2.1 lists them and their counts).
+/// OpenRocket's 14 layouts (OpenRocket reference §1 lists them and their counts).
 pub(super) fn cluster_rms_radius_m(layout: &str, tube_diameter_m: f64, scale: f64) -> f64 {
     let ring = |n: f64| 1.0 / (2.0 * (PI / n).sin());
     let in_diameters: f64 = match layout {

@@ -5,7 +5,9 @@
 
 use hpr_api::HprError;
 use hpr_engine::flight::{Body, EventKind, Flight};
-use hpr_engine::rocket::{Ignition, IgnitionEvent, Rocket, Separation, SeparationEvent, TubeOptions};
+use hpr_engine::rocket::{
+    Beside, Ignition, IgnitionEvent, MotorTubeOptions, Rocket, Separation, SeparationEvent, TubeOptions,
+};
 use hpr_formats::example;
 
 fn fly(rocket: &Rocket) -> hpr_api::Result<Flight> {
@@ -122,12 +124,13 @@ fn plans_that_cannot_fly_are_refused_naming_the_stage() {
             .to_string(),
         "stage `sustainer` is the top stage, with nothing above it to separate from; separate a stage below it"
     );
-    // A stage that drops before its motor has burnt out.
-    let mut early = staged.clone();
-    early.separate("booster", Separation { event: SeparationEvent::Launch, delay_s: 1.0 }).unwrap();
+    // A stage whose motor would light only after it has dropped away.
+    let mut late = staged.clone();
+    late.separate("booster", Separation { event: SeparationEvent::Launch, delay_s: 1.0 }).unwrap();
+    late.set_ignition(1, Ignition { event: IgnitionEvent::Launch, delay_s: 2.0 }).unwrap();
     assert_eq!(
-        refused(&early),
-        "motor 1 (H54) in stage `booster` burns from 0.000 s to 3.500 s, but the stage drops away at 1.000 s; a dropped stage flies without thrust, so its motors must have burnt out"
+        refused(&late),
+        "motor 1 (H54) in stage `booster` lights at 2.000 s, but the stage drops away at 1.000 s; a dropped stage's motors must light before it goes"
     );
     // A stage with no parts.
     let mut empty = example::rocket().unwrap();
@@ -181,4 +184,98 @@ fn a_monte_carlo_of_a_staged_rocket_flies_every_input_scattered() {
     let apogees = run.column("apogee_m").unwrap();
     assert!(apogees.iter().all(|a| (a / nominal - 1.0).abs() < 0.25), "{apogees:?} about {nominal}");
     assert!(apogees.windows(2).any(|w| w[0] != w[1]));
+}
+
+#[test]
+fn a_stage_dropped_while_its_motor_burns_is_pushed_along_its_airflow() {
+    // The booster lets go at 1 s, its H54 burning to 3.5 s: it speeds on after it drops.
+    let mut early = example::two_stage_rocket().unwrap();
+    early.separate("booster", Separation { event: SeparationEvent::Launch, delay_s: 1.0 }).unwrap();
+    let flight = fly(&early).unwrap();
+    let [_, booster] = flight.bodies() else { panic!() };
+    let speed = |row: &hpr_engine::flight::Sample| row.get("speed_m_s").unwrap();
+    let at_drop = speed(&event(booster, EventKind::Separation).sample);
+    assert!(booster.summary.max_speed_m_s > at_drop + 20.0, "{} vs {at_drop}", booster.summary.max_speed_m_s);
+    assert!(booster.summary.max_speed_time_s > 1.0 && booster.summary.max_speed_time_s <= 3.6);
+}
+
+/// The example rocket with two 38 mm boosters beside its tube, each a 0.4 m tube with an H54
+/// lit at launch, 0.5 m aft of the nose tip, `radial_m` off the axis.
+fn with_boosters(radial_m: f64, count: u32) -> Rocket {
+    let mut rocket = example::rocket().unwrap();
+    let beside = Beside { count, radial_m, angle_rad: 0.0, forward_end_m: 0.6 };
+    rocket.add_beside_stage("boosters", beside).unwrap();
+    let tube = TubeOptions { diameter_m: Some(0.038), name: Some("booster tube".into()) };
+    rocket.add_tube(0.4, 0.001, "kraft_phenolic", tube).unwrap();
+    rocket
+        .add_motor_tube(
+            0.2,
+            0.029,
+            0.001,
+            "kraft_phenolic",
+            MotorTubeOptions { overhang_m: 0.005, ..Default::default() },
+        )
+        .unwrap();
+    let h54 = hpr_formats::catalog::find_motor("H54").unwrap();
+    rocket.set_motor(hpr_engine::motor::Motor::new(std::sync::Arc::new(h54), None).unwrap()).unwrap();
+    rocket
+}
+
+#[test]
+fn boosters_beside_the_stack_add_their_mass_drag_and_thrust_and_drop_at_their_burnout() {
+    let alone = example::rocket().unwrap();
+    let two = with_boosters(0.05, 2);
+    let one = with_boosters(0.05, 1);
+    // Each copy weighs the same, off the axis: the mass grows by one booster a copy and the
+    // axial inertia by its parallel-axis term at least.
+    let mass = |r: &Rocket| r.mass_properties(0.0).unwrap();
+    let booster_kg = mass(&one).mass_kg - mass(&alone).mass_kg;
+    assert!(booster_kg > 0.1, "{booster_kg}");
+    assert!((mass(&two).mass_kg - mass(&alone).mass_kg - 2.0 * booster_kg).abs() < 1e-9);
+    let inertia_added = mass(&two).inertia_axial_kg_m2 - mass(&alone).inertia_axial_kg_m2;
+    assert!(inertia_added > 2.0 * booster_kg * 0.05 * 0.05, "{inertia_added}");
+    // Their tubes add friction and their fronts and bases pressure drag.
+    let cd0 = |r: &Rocket| r.cd0(0.3, false).unwrap();
+    assert!(cd0(&two) > cd0(&one) && cd0(&one) > cd0(&alone), "{} {} {}", cd0(&two), cd0(&one), cd0(&alone));
+    // Their motors burn beside the sustainer's: three H54s' impulse, then the boosters drop at
+    // their burnout and each body lands on its own.
+    let flight = fly(&two).unwrap();
+    let [top, boosters] = flight.bodies() else { panic!("two bodies, got {}", flight.bodies().len()) };
+    assert_eq!((top.name.as_str(), boosters.name.as_str()), ("sustainer", "boosters"));
+    let burn_s = two.motors()[1].motor.burn_time_s();
+    assert_eq!(boosters.separation_time_s, Some(burn_s));
+    for body in [top, boosters] {
+        assert_eq!(body.events.last().map(|e| e.kind), Some(EventKind::GroundHit), "{}", body.name);
+    }
+    // Two more motors' impulse carry the sustainer higher than its own does, the boosters'
+    // weight and drag and all (1275 m against 1038 m).
+    let solo = example::fly().unwrap();
+    assert!(top.summary.apogee_m > 1.15 * solo.apogee_m(), "{} vs {}", top.summary.apogee_m, solo.apogee_m());
+    // Both boosters drop as one body: the stack's mass is shared, none lost.
+    let at = event(top, EventKind::Separation).time_s;
+    let stack = top.recording.rows().iter().find(|row| row.0[0] == at).unwrap();
+    let m = |row: &hpr_engine::flight::Sample| row.get("mass_kg").unwrap();
+    let (up, down) = (event(top, EventKind::Separation).sample, event(boosters, EventKind::Separation).sample);
+    assert!((m(stack) - m(&up) - 2.0 * m(&down)).abs() < 1e-9 * m(stack), "{} {} {}", m(stack), m(&up), m(&down));
+    // The same flight bit for bit.
+    assert_eq!(fly(&two).unwrap().to_json().unwrap(), flight.to_json().unwrap());
+}
+
+#[test]
+fn beside_stages_that_cannot_fly_are_refused_naming_the_stage() {
+    let mut rocket = example::rocket().unwrap();
+    let bad = Beside { count: 0, radial_m: 0.05, angle_rad: 0.0, forward_end_m: 0.5 };
+    assert_eq!(
+        rocket.add_beside_stage("pods", bad).unwrap_err().to_string(),
+        "stage `pods` flies beside the stack as copies off the axis: expected at least one copy and a distance of zero or more, got 0 copies at 0.05 m"
+    );
+    // Boosters that let go while a stage below them is still on.
+    let mut two = with_boosters(0.05, 2);
+    two.add_stage("booster").unwrap();
+    two.add_tube(0.3, 0.00115, "kraft_phenolic", TubeOptions::default()).unwrap();
+    two.separate("booster", Separation { event: SeparationEvent::Never, delay_s: 0.0 }).unwrap();
+    assert_eq!(
+        refused(&two),
+        "stage `boosters`, beside the stack, separates at 3.500 s while stage `booster` below it is still on; hpr flies a beside stage's separation once the stages after it have dropped away"
+    );
 }

@@ -70,7 +70,7 @@ fn an_air_start_is_a_motor_lit_after_its_delay() {
 }
 
 #[test]
-fn tube_fins_and_boosters_are_refused_by_name() {
+fn tube_fins_are_refused_by_name() {
     let tube_fins = r#"<tubefinset><name>Rings</name><instancecount>6</instancecount><axialoffset method="bottom">0.0</axialoffset>
 <material type="bulk" density="680.0">Card</material><length>0.08</length><radius>0.01</radius><thickness>0.0005</thickness></tubefinset>"#;
     let HprError::Unsupported(message) = fly(&design(tube_fins, AT_LAUNCH, ""), false).unwrap_err() else { panic!() };
@@ -80,12 +80,64 @@ fn tube_fins_and_boosters_are_refused_by_name() {
         ),
         "{message}"
     );
-    let boosters = r#"<parallelstage><name>Boosters</name><instancecount>2</instancecount><axialoffset method="bottom">0.0</axialoffset>
-<subcomponents><bodytube><name>B</name><material type="bulk" density="680.0">Card</material><length>0.3</length><thickness>0.001</thickness><radius>0.015</radius></bodytube></subcomponents></parallelstage>"#;
-    let HprError::Unsupported(message) = fly(&design(boosters, AT_LAUNCH, ""), false).unwrap_err() else { panic!() };
+}
+
+/// Two boosters on the tube's surface, `gap` m beyond it, each a 0.3 m tube of 15 mm radius;
+/// with an H128W of their own when `powered`.
+fn boosters(gap: &str, powered: bool) -> String {
+    let motor = if powered {
+        r#"<motormount><ignitionevent>automatic</ignitionevent><ignitiondelay>0.0</ignitiondelay><overhang>0.0</overhang>
+<motor configid="c1"><type>reload</type><manufacturer>AeroTech</manufacturer><designation>H128W</designation><diameter>0.029</diameter><length>0.194</length><delay>0.0</delay></motor></motormount>"#
+    } else {
+        ""
+    };
+    format!(
+        r#"<parallelstage><name>Boosters</name><instancecount>2</instancecount><radiusoffset method="relative">{gap}</radiusoffset><angleoffset method="relative">90.0</angleoffset><axialoffset method="bottom">0.0</axialoffset>
+<separationevent>burnout</separationevent><separationdelay>0.0</separationdelay>
+<subcomponents><bodytube><name>B</name><material type="bulk" density="680.0">Card</material><length>0.3</length><thickness>0.0005</thickness><radius>0.015</radius>{motor}</bodytube></subcomponents></parallelstage>"#
+    )
+}
+
+#[test]
+fn boosters_fly_beside_the_stack_and_separate_at_their_event() {
+    let rocket = fly(&design(&boosters("0.005", true), AT_LAUNCH, ""), false).unwrap().rocket;
+    let stages = rocket.stages();
+    assert_eq!(stages.iter().map(|s| s.name.as_str()).collect::<Vec<_>>(), ["Sustainer", "Boosters"]);
+    let beside = stages[1].beside.unwrap();
+    // The tube's 0.03 m radius, the booster's 0.015 m and the 5 mm gap; the set's aft end at the
+    // tube's (0.2 m nose, 0.8 m tube).
+    assert_eq!(beside.count, 2);
+    assert!((beside.radial_m - 0.05).abs() < 1e-12, "{}", beside.radial_m);
+    assert!((beside.angle_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    assert!((beside.forward_end_m - 0.7).abs() < 1e-12, "{}", beside.forward_end_m);
+    assert_eq!(stages[1].separation.event, hpr_engine::rocket::SeparationEvent::Burnout);
+    // OpenRocket's automatic ignition lights boosters at launch.
+    assert!(rocket.motors().iter().all(|m| m.ignition.is_at_launch()));
+    let plan = rocket.staging().unwrap().unwrap();
+    let h128_burn_s = rocket.motors()[1].motor.burn_time_s();
+    assert_eq!((plan.dropped.len(), plan.dropped[0].separation_s), (1, h128_burn_s));
+    // With no motor of their own in the configuration they never let go, as in OpenRocket.
+    let riding = fly(&design(&boosters("0.0", false), AT_LAUNCH, ""), false).unwrap().rocket;
+    assert_eq!(riding.stages()[1].separation.event, hpr_engine::rocket::SeparationEvent::Never);
+    assert!(riding.staging().unwrap().is_none(), "nothing leaves the stack: one rocket");
+    assert!(riding.notes().iter().any(|n| n.contains("it stays on to the ground")), "{:?}", riding.notes());
+}
+
+#[test]
+fn pods_with_motors_fly_beside_the_stack_and_stay_on() {
+    let pods = boosters("0.0", true)
+        .replace("parallelstage", "podset")
+        .replace("<separationevent>burnout</separationevent><separationdelay>0.0</separationdelay>\n", "");
+    let rocket = fly(&design(&pods, AT_LAUNCH, ""), false).unwrap().rocket;
+    let stages = rocket.stages();
+    assert_eq!(stages[1].separation.event, hpr_engine::rocket::SeparationEvent::Never);
+    assert_eq!(stages[1].beside.map(|b| b.count), Some(2));
+    assert_eq!(rocket.motors().len(), 2);
+    assert!(rocket.staging().unwrap().is_none());
     assert!(
-        message.ends_with("parallelstage `Boosters` (line 13): hpr cannot fly boosters beside the main body yet"),
-        "{message}"
+        rocket.notes().iter().any(|n| n.contains("2 pods with motors flown beside the stack")),
+        "{:?}",
+        rocket.notes()
     );
 }
 

@@ -360,7 +360,18 @@ impl<'a> Dynamics<'a> {
         let acceleration = match self.phase {
             Phase::Descent => {
                 hold_attitude(dy);
-                self.descent_acceleration(time_s, &mut evaluation)? + gravity + coriolis
+                let mut drag = self.descent_acceleration(time_s, &mut evaluation)?;
+                // A dropped body whose motor still burns (a booster's pods outlasting it) is
+                // pushed along its airflow, nose first, until a canopy of its own opens.
+                if self.open_canopies.is_empty() && mass.mass_flow_kg_s > 0.0 && airspeed > 0.0 {
+                    let thrust = match thrust_if_burning {
+                        Some(thrust) => thrust,
+                        None => self.airframe.thrust_n(time_s)?,
+                    };
+                    evaluation.thrust_n = thrust;
+                    drag += relative_enu * (thrust / (airspeed * mass.mass_kg));
+                }
+                drag + gravity + coriolis
             }
             Phase::Rail | Phase::Free => {
                 let attitude = state::quaternion(y);

@@ -50,6 +50,9 @@ pub(crate) struct Compiled {
     /// Each component's forward and aft ends aft of the nose tip, m.
     pub extents_m: Vec<(f64, f64)>,
     pub bodies: Vec<CompiledBody>,
+    /// The body parts of the stages flown beside the stack, every copy's lift and areas summed
+    /// (see [`super::stages::Beside`]).
+    pub side_bodies: Vec<CompiledBody>,
     pub fins: Vec<FinSetAero>,
     /// The structure without motors, after every override.
     pub structure: MassElement,
@@ -78,10 +81,31 @@ impl Compiled {
                 integrals,
             });
         }
+        let side_bodies: Vec<CompiledBody> = layout
+            .side_sections
+            .iter()
+            .map(|(index, section)| {
+                let copies = layout.beside[*index].map_or(1.0, |b| f64::from(b.count));
+                let integrals = section.integrals();
+                CompiledBody {
+                    component: *index,
+                    cn_alpha_per_rad: copies * section.cn_alpha_per_rad(reference_area_m2),
+                    cp_m: section.cp_m(integrals.volume_m3),
+                    section: section.clone(),
+                    integrals: BodyIntegrals {
+                        volume_m3: copies * integrals.volume_m3,
+                        plan_area_m2: copies * integrals.plan_area_m2,
+                        plan_centroid_m: integrals.plan_centroid_m,
+                        wetted_area_m2: copies * integrals.wetted_area_m2,
+                    },
+                }
+            })
+            .collect();
         let fins = fin_sets(design, &layout)?;
         let structure = structure_mass(design, &layout, &fins)?;
         let motors = place_motors(design, &layout)?;
-        let drag = drag_build_up(design, &layout, &bodies, &fins, &motors, reference_area_m2);
+        let mut drag = drag_build_up(design, &layout, &bodies, &fins, &motors, reference_area_m2);
+        add_side_drag(&mut drag, design, &layout, &side_bodies);
         let rough_frictions = drag.rough_frictions();
         let rail_guides = rail_guides(design, &layout);
         Ok(Self {
@@ -90,6 +114,7 @@ impl Compiled {
             length_m: layout.length_m,
             extents_m: layout.extents_m,
             bodies,
+            side_bodies,
             fins,
             structure,
             motors,
@@ -134,9 +159,11 @@ fn fin_sets(design: &Design, layout: &Layout) -> Result<Vec<FinSetAero>> {
         // airbrake blocks with a warning): the builder refuses one for hand-built rockets, a
         // design read from a file may hold one.
         let geometry = FinGeometry::new(&f.planform)?;
+        // A beside stage's fins fly on each of its copies.
+        let copies = layout.beside[i].map_or(1, |b| b.count.max(1));
         out.push(FinSetAero::new(
             geometry,
-            f.count,
+            f.count * copies,
             layout.body_radius_m[i],
             layout.extents_m[i].0,
             f.cant_rad,
@@ -195,10 +222,16 @@ fn place_motors(design: &Design, layout: &Layout) -> Result<Vec<CompiledMotor>> 
                 Some(x) => hpr_api::require_finite(&format!("motor {k}'s nozzle position"), *x, "m")?,
                 None => layout.extents_m[*mount].1 + mm.overhang_m,
             };
+            // A motor of a beside stage flies in each copy, on the copy's axis (a cluster there
+            // spread round it: its radius and the copy's added in quadrature, as the mean of the
+            // parallel-axis terms over the roll angle has them).
+            let beside = layout.beside[*mount];
+            let copies = beside.map_or(1, |b| b.count.max(1));
+            let cluster_radius_m = beside.map_or(mm.cluster_radius_m, |b| b.radial_m.hypot(mm.cluster_radius_m));
             Ok(CompiledMotor {
                 motor: motor.clone(),
-                count: mm.cluster_count,
-                cluster_radius_m: mm.cluster_radius_m,
+                count: mm.cluster_count * copies,
+                cluster_radius_m,
                 forward_end_m: nozzle - motor.length_m(),
                 nozzle_m: nozzle,
                 ignition_s: ignitions_s[k],
@@ -283,7 +316,7 @@ fn drag_build_up(
                 let aero = &fins[fin_index];
                 fin_index += 1;
                 let g = &aero.geometry;
-                let n = f64::from(f.count);
+                let n = f64::from(aero.count);
                 out.fins.push(FinDrag {
                     wetted_area_m2: 2.0 * n * g.area_m2,
                     roughness_m: f.roughness_m,
@@ -313,6 +346,58 @@ fn drag_build_up(
     }
     out.motor_area_m2 = motors.iter().map(|m| f64::from(m.count) * PI * (0.5 * m.motor.diameter_m()).powi(2)).sum();
     out
+}
+
+/// The drag of the beside stages' bodies, every copy's: each body part's friction and nose or
+/// shoulder pressure as the stack's parts have them (on the stack's Reynolds length and form
+/// factor), a forward-facing front where a copy begins with a tube, and each copy's aft end
+/// added to the base (its motors' area taken off it while they burn, as the stack's are).
+fn add_side_drag(out: &mut DragBuildUp, design: &Design, layout: &Layout, side_bodies: &[CompiledBody]) {
+    for (n, body) in side_bodies.iter().enumerate() {
+        let c = &design.components[body.component];
+        let copies = layout.beside[body.component].map_or(1.0, |b| f64::from(b.count));
+        let s = &body.section;
+        let (a_fore, a_aft) = (PI * s.r_fore_m.powi(2), PI * s.r_aft_m.powi(2));
+        let first = n == 0 || layout.beside[side_bodies[n - 1].component] != layout.beside[body.component];
+        let last =
+            side_bodies.get(n + 1).is_none_or(|next| layout.beside[next.component] != layout.beside[body.component]);
+        if first && a_fore > 1e-12 {
+            out.steps_m2.push(copies * a_fore);
+        }
+        let pressure = match (&c.kind, s.profile) {
+            (_, Some(profile)) if a_aft > a_fore + 1e-15 => {
+                let height_m =
+                    if matches!(c.kind, ComponentKind::Nose(_)) { s.r_aft_m } else { s.r_aft_m - s.r_fore_m };
+                let model = NosePressure::new(profile, s.length_m, height_m, s.aft_slope_rad().abs());
+                BodyPressure::Nose { model, area_m2: copies * (a_aft - a_fore) }
+            }
+            (_, Some(_)) if a_fore > a_aft + 1e-15 => {
+                let drop = 2.0 * (s.r_fore_m - s.r_aft_m);
+                BodyPressure::Boattail { area_m2: copies * (a_fore - a_aft), length_over_height: s.length_m / drop }
+            }
+            _ => BodyPressure::None,
+        };
+        let roughness_m = match &c.kind {
+            ComponentKind::Nose(x) => x.roughness_m,
+            ComponentKind::BodyTube(x) => x.roughness_m,
+            ComponentKind::Transition(x) => x.roughness_m,
+            _ => super::component::REGULAR_PAINT_ROUGHNESS_M,
+        };
+        out.bodies.push(BodyDrag {
+            wetted_area_m2: body.integrals.wetted_area_m2,
+            roughness_m,
+            pressure,
+            cd_override: c.overrides.cd.map(|cd| copies * cd),
+        });
+        if last {
+            out.base_area_m2 += copies * a_aft;
+        } else if let Some(next) = side_bodies.get(n + 1) {
+            let step = copies * PI * (next.section.r_fore_m.powi(2) - s.r_aft_m.powi(2));
+            if step.abs() > 1e-12 {
+                out.steps_m2.push(step);
+            }
+        }
+    }
 }
 
 fn rail_guides(design: &Design, layout: &Layout) -> RailGuides {

@@ -5,6 +5,7 @@ use hpr_api::{HprError, Result};
 
 use super::component::{Component, ComponentKind, Position};
 use super::design::Design;
+use super::stages::Beside;
 use crate::aero::body::BodySection;
 use crate::aero::fin_geometry::FinGeometry;
 
@@ -12,6 +13,12 @@ use crate::aero::fin_geometry::FinGeometry;
 pub(crate) struct Layout {
     pub extents_m: Vec<(f64, f64)>,
     pub sections: Vec<(usize, BodySection)>,
+    /// The body parts of the stages flown beside the stack (boosters, pods), each copy's own
+    /// outline: not part of the stack's, whose drag and lift they add to.
+    pub side_sections: Vec<(usize, BodySection)>,
+    /// For each component, where the stage it belongs to sits beside the stack (`None` for the
+    /// stack's own parts).
+    pub beside: Vec<Option<Beside>>,
     /// For each component: the radius of the body part it is (or is on) at its position, and
     /// that body part's inner radius (0 for a solid part).
     pub body_radius_m: Vec<f64>,
@@ -66,6 +73,10 @@ impl Layout {
         let mut cursor = 0.0;
         let mut previous_aft_radius = radius;
         let mut max_radius: f64 = 0.0;
+        let beside = beside_of(design);
+        let mut side_sections = Vec::new();
+        // A beside stage's body parts run from its own forward end, one after another.
+        let (mut side_cursor, mut side_previous_aft_radius) = (0.0, radius);
         match design.components.first() {
             Some(Component { kind: ComponentKind::Nose(_), .. }) => {}
             Some(other) if !(dropped && other.kind.is_body()) => {
@@ -78,7 +89,18 @@ impl Layout {
         }
         for (i, c) in design.components.iter().enumerate() {
             let name = label(c, i);
+            let side = beside[i];
+            let starts_side = side.is_some() && (i == 0 || beside[i - 1] != side || starts_stage(design, i));
             if c.kind.is_body() {
+                if let (Some(b), true) = (side, starts_side) {
+                    side_cursor = b.forward_end_m;
+                    side_previous_aft_radius = radius;
+                }
+                let (cursor_here, previous_aft_here) = if side.is_some() {
+                    (side_cursor, side_previous_aft_radius)
+                } else {
+                    (cursor, previous_aft_radius)
+                };
                 let roughness_m = match &c.kind {
                     ComponentKind::Nose(x) => x.roughness_m,
                     ComponentKind::BodyTube(x) => x.roughness_m,
@@ -94,7 +116,7 @@ impl Layout {
                 }
                 let (section, inner) = match &c.kind {
                     ComponentKind::Nose(nose) => {
-                        if i != 0 {
+                        if i != 0 && !starts_side {
                             return Err(HprError::invalid(format!(
                                 "a rocket has one nose, at the front, got another: the {name}"
                             )));
@@ -105,7 +127,7 @@ impl Layout {
                         hpr_api::require_positive(&format!("the {name}'s base radius"), r, "m")?;
                         check_wall(&name, nose.wall_m, r)?;
                         let section = BodySection {
-                            x_fore_m: cursor,
+                            x_fore_m: cursor_here,
                             length_m: nose.length_m,
                             r_fore_m: 0.0,
                             r_aft_m: r,
@@ -115,11 +137,11 @@ impl Layout {
                     }
                     ComponentKind::BodyTube(tube) => {
                         hpr_api::require_positive(&format!("the {name}'s length"), tube.length_m, "m")?;
-                        let r = tube.outer_radius_m.unwrap_or(previous_aft_radius);
+                        let r = tube.outer_radius_m.unwrap_or(previous_aft_here);
                         hpr_api::require_positive(&format!("the {name}'s radius"), r, "m")?;
                         check_wall(&name, Some(tube.wall_m), r)?;
                         let section = BodySection {
-                            x_fore_m: cursor,
+                            x_fore_m: cursor_here,
                             length_m: tube.length_m,
                             r_fore_m: r,
                             r_aft_m: r,
@@ -130,7 +152,7 @@ impl Layout {
                     ComponentKind::Transition(t) => {
                         t.profile.check()?;
                         hpr_api::require_positive(&format!("the {name}'s length"), t.length_m, "m")?;
-                        let fore = t.fore_radius_m.unwrap_or(previous_aft_radius);
+                        let fore = t.fore_radius_m.unwrap_or(previous_aft_here);
                         hpr_api::require_non_negative(&format!("the {name}'s fore radius"), fore, "m")?;
                         hpr_api::require_non_negative(&format!("the {name}'s aft radius"), t.aft_radius_m, "m")?;
                         if fore.max(t.aft_radius_m) <= 0.0 {
@@ -140,7 +162,7 @@ impl Layout {
                         }
                         check_wall(&name, t.wall_m, fore.max(t.aft_radius_m))?;
                         let section = BodySection {
-                            x_fore_m: cursor,
+                            x_fore_m: cursor_here,
                             length_m: t.length_m,
                             r_fore_m: fore,
                             r_aft_m: t.aft_radius_m,
@@ -150,9 +172,15 @@ impl Layout {
                     }
                     _ => unreachable!("is_body covers the three body kinds"),
                 };
-                extents[i] = (cursor, cursor + section.length_m);
+                extents[i] = (cursor_here, cursor_here + section.length_m);
                 body_radius[i] = section.r_fore_m.max(section.r_aft_m);
                 inner_radius[i] = inner;
+                if side.is_some() {
+                    side_cursor += section.length_m;
+                    side_previous_aft_radius = section.r_aft_m;
+                    side_sections.push((i, section));
+                    continue;
+                }
                 max_radius = max_radius.max(body_radius[i]);
                 cursor += section.length_m;
                 previous_aft_radius = section.r_aft_m;
@@ -196,7 +224,8 @@ impl Layout {
                         Position::FromNoseTip => 0.0,
                     };
                 extents[i] = (top, top + length);
-                let section = &sections.iter().find(|(k, _)| *k == parent).map(|(_, s)| s.clone());
+                let section =
+                    &sections.iter().chain(&side_sections).find(|(k, _)| *k == parent).map(|(_, s)| s.clone());
                 let at = (top + 0.5 * length - p_fore).clamp(0.0, p_aft - p_fore);
                 body_radius[i] = section.as_ref().map_or(radius, |s| s.radius_at(at));
                 inner_radius[i] = inner_radius[parent];
@@ -210,7 +239,11 @@ impl Layout {
         let slack_m = OUTSIDE_FRACTION * cursor;
         for (i, c) in design.components.iter().enumerate() {
             let (front_m, aft_m) = extents[i];
-            if piece == Piece::Whole && !c.kind.is_body() && (aft_m < -slack_m || front_m > cursor + slack_m) {
+            if piece == Piece::Whole
+                && beside[i].is_none()
+                && !c.kind.is_body()
+                && (aft_m < -slack_m || front_m > cursor + slack_m)
+            {
                 return Err(HprError::invalid(format!(
                     "the {} must be on the rocket, which runs {cursor:.3} m from the nose tip, got it from {front_m:.3} to {aft_m:.3} m",
                     label(c, i)
@@ -220,12 +253,32 @@ impl Layout {
         Ok(Self {
             extents_m: extents,
             sections,
+            side_sections,
+            beside,
             body_radius_m: body_radius,
             inner_radius_m: inner_radius,
             length_m: cursor,
             max_radius_m: max_radius,
         })
     }
+}
+
+/// For each component, the placement of the beside stage it is in, if it is in one.
+pub(crate) fn beside_of(design: &Design) -> Vec<Option<Beside>> {
+    let n = design.components.len();
+    let mut out = vec![None; n];
+    for (s, stage) in design.stages.iter().enumerate() {
+        let end = design.stages.get(s + 1).map_or(n, |next| next.first_component).min(n);
+        for slot in out.iter_mut().take(end).skip(stage.first_component) {
+            *slot = stage.beside;
+        }
+    }
+    out
+}
+
+/// True when component `i` is the first of a stage.
+fn starts_stage(design: &Design, i: usize) -> bool {
+    design.stages.iter().any(|s| s.first_component == i)
 }
 
 /// How far outside the rocket a part may lie, as a fraction of the rocket's length.

@@ -55,7 +55,7 @@ pub use hpr_models::normalise_choice;
 pub use outline::PlacedMotor;
 pub use shape::{NoseShape, Profile};
 pub use stability::Margin;
-pub use stages::{Ignition, IgnitionEvent, Separation, SeparationEvent, Stage};
+pub use stages::{Beside, Ignition, IgnitionEvent, Separation, SeparationEvent, Stage};
 pub use staging::{DroppedBody, StackSegment, Staging};
 
 use crate::aero::drag::DragBreakdown;
@@ -307,7 +307,7 @@ impl Rocket {
         // sine per part and evaluation); below 1e-9 rad neither reads it.
         let sin_abs_alpha = if alpha_rad.abs() >= 1e-9 { alpha_rad.abs().sin() } else { 0.0 };
         let factor = crate::aero::body::sin_alpha_over_alpha_given_sin(alpha_rad, sin_abs_alpha);
-        for body in &c.bodies {
+        for body in c.bodies.iter().chain(&c.side_bodies) {
             if body.cn_alpha_per_rad != 0.0 {
                 surfaces.push(LiftingSurface { cn_alpha_per_rad: body.cn_alpha_per_rad * factor, cp_m: body.cp_m });
             }
@@ -319,7 +319,7 @@ impl Rocket {
             });
         }
         if self.design.body_lift && alpha_rad.abs() > 1e-9 {
-            for body in &c.bodies {
+            for body in c.bodies.iter().chain(&c.side_bodies) {
                 let slope = crate::aero::body::body_lift_cn_alpha_given_sin(
                     body.integrals.plan_area_m2,
                     c.reference_area_m2,

@@ -129,6 +129,29 @@ pub struct Separation {
     pub delay_s: f64,
 }
 
+/// Where a stage flown beside the stack sits: OpenRocket's parallel stage (strap-on boosters) or
+/// a pod set, `count` copies of its parts spaced evenly round the rocket's axis.
+///
+/// Its parts are a little rocket of their own (a nose or tube first, then its other body parts
+/// and what they hold), drawn and weighed once and flown `count` times: their mass at the copies'
+/// distance off the axis (the parallel-axis terms averaged over the roll angle), their drag and
+/// their fins' and bodies' normal force added to the stack's, their motors' thrust along the
+/// stack's axis (an even set's moments cancel; an uneven one's are left out, as OpenRocket
+/// leaves them; see the book's Stages chapter).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Beside {
+    /// How many copies, 1 or more.
+    pub count: u32,
+    /// Each copy's axis from the rocket's, m.
+    pub radial_m: f64,
+    /// The first copy's angle round the axis, rad (the others follow at 2π/count).
+    #[serde(default)]
+    pub angle_rad: f64,
+    /// Its forward end aft of the nose tip, m.
+    pub forward_end_m: f64,
+}
+
 /// One stage: its name, where its parts begin in the design's list, and its separation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -141,6 +164,18 @@ pub struct Stage {
     /// When it lets go of the stack above it (never, for the top stage).
     #[serde(default)]
     pub separation: Separation,
+    /// Set for a stage flown beside the stack (boosters, pods), not below it: its parts come
+    /// after those of the stage it sits on, which it separates from (when the stage it sits on
+    /// drops away, it goes with it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beside: Option<Beside>,
+}
+
+impl Stage {
+    /// True for a stage flown beside the stack.
+    pub fn is_beside(&self) -> bool {
+        self.beside.is_some()
+    }
 }
 
 impl super::Rocket {
@@ -164,6 +199,7 @@ impl super::Rocket {
                     name: "sustainer".into(),
                     first_component: 0,
                     separation: Separation { event: SeparationEvent::Never, delay_s: 0.0 },
+                    beside: None,
                 });
             }
             if design.stages.iter().any(|s| s.name == name) {
@@ -178,8 +214,40 @@ impl super::Rocket {
                     "stage `{empty}` has no parts; add a body part to it before adding stage `{name}`"
                 )));
             }
-            design.stages.push(Stage { name: name.to_string(), first_component, separation: Separation::default() });
+            design.stages.push(Stage {
+                name: name.to_string(),
+                first_component,
+                separation: Separation::default(),
+                beside: None,
+            });
             Ok(design.stages.len() - 1)
+        })
+    }
+
+    /// Starts a stage flown beside the stack, named `name`: `beside.count` boosters or pods
+    /// round the axis, beside the stage added before it. The parts added from now on are each
+    /// copy's, the first a tube (or a nose) from `beside.forward_end_m` aft. It separates at its
+    /// own motors' burnout until [`super::Rocket::separate`] says otherwise (never, for pods
+    /// that stay on). Returns the stage's index.
+    pub fn add_beside_stage(&mut self, name: &str, beside: Beside) -> hpr_api::Result<usize> {
+        if beside.count == 0 || !(beside.radial_m.is_finite() && beside.radial_m >= 0.0) {
+            return Err(hpr_api::HprError::invalid(format!(
+                "stage `{name}` flies beside the stack as copies off the axis: expected at least one copy and a distance of zero or more, got {} copies at {} m",
+                beside.count, beside.radial_m
+            )));
+        }
+        if !(beside.angle_rad.is_finite() && beside.forward_end_m.is_finite()) {
+            return Err(hpr_api::HprError::invalid(format!(
+                "stage `{name}`'s angle and forward end must be finite, got {} rad and {} m",
+                beside.angle_rad, beside.forward_end_m
+            )));
+        }
+        let index = self.add_stage(name)?;
+        self.update(|design| {
+            let stage = &mut design.stages[index];
+            stage.beside = Some(beside);
+            stage.separation = Separation { event: SeparationEvent::Burnout, delay_s: 0.0 };
+            Ok(index)
         })
     }
 

@@ -64,6 +64,16 @@ pub(crate) fn stage_of(stages: &[Stage], component: usize) -> usize {
     stages.iter().rposition(|s| s.first_component <= component).unwrap_or(0)
 }
 
+/// The axial stage below stage `s` (the next one not flown beside the stack), if any.
+fn axial_below(stages: &[Stage], s: usize) -> Option<usize> {
+    (s + 1..stages.len()).find(|&k| !stages[k].is_beside())
+}
+
+/// The axial stage above stage `s`: for a stage beside the stack, the one it sits on.
+fn axial_above(stages: &[Stage], s: usize) -> Option<usize> {
+    (0..s).rev().find(|&k| !stages[k].is_beside())
+}
+
 /// A motor as people name it: its catalogue name, else its designation.
 fn motor_name(m: &MountedMotor) -> &str {
     m.motor.catalog_name().unwrap_or(m.motor.designation())
@@ -96,7 +106,8 @@ pub(crate) fn ignition_times_s(design: &Design) -> Result<Vec<f64>> {
                     describe(k, m)
                 )));
             }
-            let below = stage + 1;
+            let below = if design.stages.is_empty() { None } else { axial_below(&design.stages, stage) };
+            let below = below.unwrap_or(stage_count);
             let in_below = || (0..design.motors.len()).filter(|&j| motor_stage[j] == below);
             let base = match event {
                 IgnitionEvent::Launch => 0.0,
@@ -176,13 +187,19 @@ fn separation_times_s(design: &Design, ignitions_s: &[f64]) -> Result<Vec<f64>> 
                     motor.delay_s().map(|charge_s| ignitions_s[j] + motor.burn_time_s() + charge_s)
                 })
                 .reduce(f64::min),
-            SeparationEvent::UpperIgnition => in_stage(s - 1).map(|j| ignitions_s[j]).reduce(f64::min),
+            SeparationEvent::UpperIgnition => {
+                let above = axial_above(&design.stages, s).unwrap_or(0);
+                in_stage(above).map(|j| ignitions_s[j]).reduce(f64::min)
+            }
         };
         let base = base.ok_or_else(|| {
             let why = match separation.event {
                 SeparationEvent::Burnout | SeparationEvent::Ignition => format!("stage `{name}` has no motor"),
                 SeparationEvent::Ejection => format!("no motor of stage `{name}` has an ejection charge (a delay)"),
-                _ => format!("stage `{}` above it has no motor", design.stages[s - 1].name),
+                _ => format!(
+                    "stage `{}` above it has no motor",
+                    design.stages[axial_above(&design.stages, s).unwrap_or(0)].name
+                ),
             };
             HprError::invalid(format!(
                 "stage `{name}` separates at {}, which never comes: {why}",
@@ -248,9 +265,29 @@ impl Rocket {
                 design.stages[0].name, design.stages[0].first_component
             )));
         }
+        if design.stages[0].is_beside() {
+            return Err(HprError::invalid(format!(
+                "the top stage `{}` must be the stack's own, not one flown beside it",
+                design.stages[0].name
+            )));
+        }
         let ranges = part_ranges(design);
         for (s, range) in ranges.iter().enumerate() {
             let name = &design.stages[s].name;
+            if let Some(beside) = design.stages[s].beside {
+                if !(beside.count >= 1 && beside.radial_m.is_finite() && beside.radial_m >= 0.0) {
+                    return Err(HprError::invalid(format!(
+                        "stage `{name}` flies beside the stack as copies at a distance off the axis: expected at least one copy and a distance of zero or more, got {} copies at {} m",
+                        beside.count, beside.radial_m
+                    )));
+                }
+                if !(beside.angle_rad.is_finite() && beside.forward_end_m.is_finite()) {
+                    return Err(HprError::invalid(format!(
+                        "stage `{name}`'s angle and forward end beside the stack must be finite, got {} rad and {} m",
+                        beside.angle_rad, beside.forward_end_m
+                    )));
+                }
+            }
             if range.is_empty() {
                 return Err(HprError::invalid(format!("stage `{name}` has no parts; add a body part to it")));
             }
@@ -291,6 +328,23 @@ impl Rocket {
         let mut splits: Vec<(usize, f64, Range<usize>)> = Vec::new();
         for s in order {
             if s < bottom {
+                let name = &design.stages[s].name;
+                if design.stages[s].is_beside() && s + 1 != bottom {
+                    return Err(HprError::invalid(format!(
+                        "stage `{name}`, beside the stack, separates at {:.3} s while stage `{}` below it is still on; hpr flies a beside stage's separation once the stages after it have dropped away",
+                        separations_s[s], design.stages[s + 1].name
+                    )));
+                }
+                // A stage beside the stack goes with the stage it sits on.
+                for k in s + 1..bottom {
+                    let host = axial_above(&design.stages, k).unwrap_or(0);
+                    if design.stages[k].is_beside() && host < s {
+                        return Err(HprError::invalid(format!(
+                            "stage `{}`, beside stage `{}`, would drop away with stage `{name}` at {:.3} s; list a beside stage right after the stage it sits on",
+                            design.stages[k].name, design.stages[host].name, separations_s[s]
+                        )));
+                    }
+                }
                 splits.push((s, separations_s[s], s..bottom));
                 bottom = s;
             } else {
@@ -307,19 +361,23 @@ impl Rocket {
                 dropped_at[s] = *time_s;
             }
         }
+        // A dropped body's motor still burning pushes it along its airflow (the Stages
+        // chapter); one that would light only after its stage has gone cannot be flown.
         for (k, m) in design.motors.iter().enumerate() {
             let s = stage_of(&design.stages, m.mount);
-            let burnout_s = ignitions_s[k] + m.motor.burn_time_s();
-            if burnout_s > dropped_at[s] {
+            if ignitions_s[k] >= dropped_at[s] {
                 return Err(HprError::invalid(format!(
-                    "motor {k} ({}) in stage `{}` burns from {:.3} s to {:.3} s, but the stage drops away at {:.3} s; a dropped stage flies without thrust, so its motors must have burnt out",
+                    "motor {k} ({}) in stage `{}` lights at {:.3} s, but the stage drops away at {:.3} s; a dropped stage's motors must light before it goes",
                     motor_name(m),
                     design.stages[s].name,
                     ignitions_s[k],
-                    burnout_s,
                     dropped_at[s]
                 )));
             }
+        }
+        // Stages beside the stack that never leave it fly as part of one rocket.
+        if splits.is_empty() && design.stages[1..].iter().all(Stage::is_beside) {
+            return Ok(None);
         }
 
         let mut segments = Vec::new();
@@ -376,7 +434,8 @@ impl Rocket {
             let mut component = design.components[i].clone();
             component.parent = component.parent.map(|p| p - parts.start);
             // Body radii as the whole stack resolved them (a tube's default is its neighbour's).
-            if let Some(body) = self.compiled.bodies.iter().find(|b| b.component == i) {
+            if let Some(body) = self.compiled.bodies.iter().chain(&self.compiled.side_bodies).find(|b| b.component == i)
+            {
                 match &mut component.kind {
                     ComponentKind::BodyTube(tube) => tube.outer_radius_m = Some(body.section.r_fore_m),
                     ComponentKind::Transition(t) => t.fore_radius_m = Some(body.section.r_fore_m),
@@ -437,6 +496,27 @@ impl Rocket {
             }
             parachutes.push(parachute);
         }
+        // The stages beside the stack that fly with this body keep their places (the body's first
+        // stage is its own stack: a dropped set of boosters flies as one of its copies).
+        let body_stages: Vec<Stage> = if stages.clone().skip(1).any(|s| design.stages[s].is_beside()) {
+            stages
+                .clone()
+                .map(|s| {
+                    let mut stage = design.stages[s].clone();
+                    stage.first_component -= parts.start;
+                    if s == stages.start {
+                        stage.beside = None;
+                        stage.separation = super::stages::Separation { event: SeparationEvent::Never, delay_s: 0.0 };
+                    }
+                    if let Some(beside) = &mut stage.beside {
+                        beside.forward_end_m -= forward_end_m;
+                    }
+                    stage
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
         let mut body = Design {
             name: design.stages[stages.start].name.clone(),
             diameter_m: design.diameter_m,
@@ -447,7 +527,7 @@ impl Rocket {
             body_lift: design.body_lift,
             configuration: design.configuration.clone(),
             notes: Vec::new(),
-            stages: Vec::new(),
+            stages: body_stages,
         };
         let build = |design: Design| {
             if stages.start == 0 {

@@ -22,7 +22,7 @@ fn own_mass(design: &Design, layout: &Layout, fins: &[FinSetAero], i: usize) -> 
     let c = &design.components[i];
     let name = label(c, i);
     let (top, bottom) = layout.extents_m[i];
-    let section = || layout.sections.iter().find(|(k, _)| *k == i).map(|(_, s)| s.clone());
+    let section = || layout.sections.iter().chain(&layout.side_sections).find(|(k, _)| *k == i).map(|(_, s)| s.clone());
     let check_density =
         |density: f64| hpr_api::require_non_negative(&format!("the {name}'s material density"), density, "kg/m³");
     Ok(match &c.kind {
@@ -193,6 +193,19 @@ pub(crate) fn structure_mass(design: &Design, layout: &Layout, fins: &[FinSetAer
             e = apply_override(e, c, i, layout)?;
         }
         elements.push(e);
+    }
+    // A beside stage's parts weigh once in each copy, each copy's axis off the rocket's.
+    for (i, element) in elements.iter_mut().enumerate() {
+        if let Some(beside) = layout.beside[i] {
+            let n = f64::from(beside.count);
+            let copies = MassElement {
+                mass_kg: n * element.mass_kg,
+                cg_m: element.cg_m,
+                inertia_axial_kg_m2: n * element.inertia_axial_kg_m2,
+                inertia_transverse_kg_m2: n * element.inertia_transverse_kg_m2,
+            };
+            *element = off_axis(copies, beside.radial_m);
+        }
     }
     // A body part that overrides its subcomponents stands for itself and all attached to it.
     let mut groups: Vec<MassElement> = Vec::new();

@@ -30,7 +30,7 @@ impl Rocket {
     pub fn tumbling_drag_area_m2(&self) -> f64 {
         let c = &self.compiled;
         let fins: f64 = c.fins.iter().map(|f| fin_set_tumbling_area_m2(f.count, f.geometry.area_m2)).sum();
-        let planform: f64 = c.bodies.iter().map(|b| b.integrals.plan_area_m2).sum();
+        let planform: f64 = c.bodies.iter().chain(&c.side_bodies).map(|b| b.integrals.plan_area_m2).sum();
         fins + BODY_CD * planform
     }
 }

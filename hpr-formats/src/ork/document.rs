@@ -786,6 +786,35 @@ pub struct RadialPlacement {
     pub radius_m: f64,
     /// Direction, degrees (`radialdirection`/`angleoffset`).
     pub angle_deg: f64,
+    /// How `radiusoffset` is measured (its `method`): `surface` puts the part on its parent's
+    /// surface, `relative` that far beyond it, `free` (and every other part's radial position)
+    /// from the parent's axis.
+    #[serde(default)]
+    pub method: RadiusMethod,
+}
+
+/// OpenRocket's radius methods for pods and boosters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum RadiusMethod {
+    /// From the parent's axis.
+    #[default]
+    Free,
+    /// On the parent's surface: the part's outside touches it (the value is not read).
+    Surface,
+    /// The value beyond the parent's surface.
+    Relative,
+}
+
+impl RadialPlacement {
+    /// The distance of the part's axis from its parent's, m, for a part `own_radius_m` wide on a
+    /// parent `parent_radius_m` wide.
+    pub fn axis_distance_m(&self, parent_radius_m: f64, own_radius_m: f64) -> f64 {
+        match self.method {
+            RadiusMethod::Free => self.radius_m,
+            RadiusMethod::Surface => parent_radius_m + own_radius_m,
+            RadiusMethod::Relative => parent_radius_m + own_radius_m + self.radius_m,
+        }
+    }
 }
 
 /// One component and its subtree.

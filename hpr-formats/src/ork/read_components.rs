@@ -6,7 +6,7 @@ use hpr_api::Result;
 use super::document::{
     Cluster, ComponentKind, CrossSection, DeployEvent, Deployment, DeploymentSettings, Dimensions, FinSet, FinTab,
     Finish, Ignition, IgnitionEvent, MotorMount, OrkComponent, OrkMotor, Overrides, Planform, RadialPlacement,
-    Separation, SeparationSettings, Shoulder, Wall,
+    RadiusMethod, Separation, SeparationSettings, Shoulder, Wall,
 };
 use super::values::{shorten, ReadContext};
 use super::xml_tree::XmlElement;
@@ -78,6 +78,11 @@ fn read_component(
                 Some(value) => value,
                 None => context.number(element, "rotation")?.unwrap_or(0.0),
             },
+        },
+        method: match element.child("radiusoffset").and_then(|offset| offset.attribute("method")) {
+            Some("surface") => RadiusMethod::Surface,
+            Some("relative") => RadiusMethod::Relative,
+            _ => RadiusMethod::Free,
         },
     };
     let dimensions = read_dimensions(context, element, kind, &here)?;

@@ -1,7 +1,7 @@
 //! Parts flown as masses: masses, shock cords, the packed parachutes and streamers, parts
 //! inside a solid tube, and unpowered pods.
 
-use hpr_api::{HprError, Result};
+use hpr_api::Result;
 use hpr_engine::rocket::{self as r, ComponentKind as RKind, MassKind, MassPart};
 
 use super::placement::{at, tubes_among};
@@ -12,15 +12,8 @@ impl<'a> Builder<'a> {
     /// Unpowered pods: each pod's body parts become masses on the main body at their places
     /// along it, and what the pods hold (fins, masses, recovery) is attached to the main body
     /// part as if on its axis. The pods' own lift and drag are left out, and a note says so.
+    /// (Pods with motors fly beside the stack: [`super::beside`].)
     pub(super) fn attach_pods(&mut self, pods: &'a OrkComponent, frame: Frame, front: f64) -> Result<f64> {
-        if let Some(id) = self.configuration.map(|c| c.id.clone()) {
-            if pods.walk().iter().any(|c| c.motor_mount.as_ref().is_some_and(|m| m.motor(&id).is_some())) {
-                return Err(HprError::Unsupported(format!(
-                    "{}: its pods carry motors in this configuration; hpr cannot fly powered pods yet",
-                    where_(pods)
-                )));
-            }
-        }
         let copies = pods.instance_count.max(1);
         self.note(format!(
             "{}: {copies} pods flown as masses on the main body with their fins on it; the pods' own lift and drag are left out",

@@ -16,6 +16,7 @@
 //! [`motors`] and [`recovery_devices`]; this file holds the builder they share and the walk of
 //! a body part's attached parts.
 
+mod beside;
 mod fins;
 mod guides;
 mod masses;
@@ -105,6 +106,13 @@ struct Builder<'a> {
     /// Recovery devices met, with their stage.
     devices: Vec<(&'a OrkComponent, u32)>,
     stage_number: u32,
+    /// The parallel stages: OpenRocket's number, the component, and whether it is on.
+    parallel_stages: Vec<(u32, &'a OrkComponent, bool)>,
+    /// Sets to fly beside the stack, met while attaching the current stage's parts.
+    side_groups: Vec<beside::SideGroup<'a>>,
+    /// For each of hpr's stages in order, the OpenRocket stage number its mounts and devices
+    /// carry (empty for a rocket of one stage).
+    stage_keys: Vec<u32>,
     /// The inner tubes beside the parts being attached: (front m, aft end m, outer radius m),
     /// for a centering ring's automatic inner radius.
     sibling_tubes: Vec<(f64, f64, f64)>,
@@ -295,13 +303,10 @@ impl<'a> Builder<'a> {
                 );
                 self.devices.push((component, self.stage_number));
             }
-            Dimensions::Assembly if component.kind == K::PodSet => return self.attach_pods(component, frame, front),
-            Dimensions::Assembly => {
-                return Err(HprError::Unsupported(format!(
-                    "{}: hpr cannot fly boosters beside the main body yet",
-                    where_(component)
-                )))
+            Dimensions::Assembly if component.kind == K::PodSet && !self.carries_motors(component) => {
+                return self.attach_pods(component, frame, front)
             }
+            Dimensions::Assembly => return self.defer_beside(component, frame, front),
             Dimensions::Symmetric { .. } | Dimensions::BodyTube { .. } => {
                 return Err(HprError::Unsupported(format!(
                     "{}: a body part inside another part is not something hpr can fly",
@@ -374,6 +379,13 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
         mounts: Vec::new(),
         devices: Vec::new(),
         stage_number: 0,
+        parallel_stages: stages
+            .iter()
+            .filter(|s| s.stage.kind == K::ParallelStage)
+            .map(|s| (s.number, s.stage, s.active))
+            .collect(),
+        side_groups: Vec::new(),
+        stage_keys: Vec::new(),
         sibling_tubes: Vec::new(),
         solid_host: false,
     };
@@ -386,7 +398,7 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
 
     let motors_from_stored_thrust =
         motors::add_motors(&mut builder, document, options, bottom_stage, config_id, &context)?;
-    let stage_numbers: Vec<u32> = active_axial.iter().map(|s| s.number).collect();
+    let stage_numbers = builder.stage_keys.clone();
     recovery_devices::add_recovery(&mut builder, options, &stage_numbers, &context)?;
 
     let mut design = builder.design;

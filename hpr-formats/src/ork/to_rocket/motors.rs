@@ -31,7 +31,9 @@ pub(super) fn add_motors(
         let Some(id) = config_id else { continue };
         let Some(ork_motor) = mount.motor(id) else { continue };
         let written = mount.ignition_for(id);
-        let ignition = crate::ork::stages::ignition(&written.event, written.delay_s, *stage == bottom_stage)
+        // OpenRocket's automatic ignition lights the bottom stage and boosters at launch.
+        let launches = *stage == bottom_stage || builder.parallel_stages.iter().any(|(n, _, _)| n == stage);
+        let ignition = crate::ork::stages::ignition(&written.event, written.delay_s, launches)
             .map_err(|error| HprError::Unsupported(context(format!("{}: {error}", where_(component)))))?;
         let Some(ignition) = ignition else {
             builder.note(format!(

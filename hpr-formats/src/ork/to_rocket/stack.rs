@@ -16,6 +16,18 @@ pub(super) struct BodyEntry<'a> {
     aft_radius_m: Option<f64>,
 }
 
+impl<'a> BodyEntry<'a> {
+    /// A body part whose radii are still to be resolved.
+    pub(super) fn new(ork: &'a OrkComponent) -> Self {
+        Self { ork, fore_radius_m: None, aft_radius_m: None }
+    }
+
+    /// Its larger end radius once resolved, m (0 when unknown).
+    pub(super) fn largest_radius_m(&self) -> f64 {
+        self.fore_radius_m.unwrap_or(0.0).max(self.aft_radius_m.unwrap_or(0.0))
+    }
+}
+
 /// The stack as it is built nose to tail: where the next body part starts, m, the last body
 /// part (its index and the room inside it, m), and the aft shoulders waiting for the part they
 /// slide into.
@@ -59,7 +71,7 @@ pub(super) fn active_stages<'s, 'a>(
                     other => other,
                 })?
             };
-            stage_plan.push(r::Stage { name: stage.stage.name.clone(), first_component: 0, separation });
+            stage_plan.push(r::Stage { name: stage.stage.name.clone(), first_component: 0, separation, beside: None });
         }
     }
     Ok((active_axial, bottom_stage, stage_plan))
@@ -76,7 +88,7 @@ pub(super) fn body_entries<'a>(
     for stage in active_axial {
         for child in &stage.stage.children {
             if child.kind.is_body_part() {
-                entries.push(BodyEntry { ork: child, fore_radius_m: None, aft_radius_m: None });
+                entries.push(BodyEntry::new(child));
             } else {
                 return Err(HprError::Unsupported(context(format!(
                     "{}: only nose cones, body tubes and transitions may sit directly in a stage, found this",
@@ -104,34 +116,72 @@ pub(super) fn build_stack<'a>(
     builder: &mut Builder<'a>,
     active_axial: &[&NumberedStage<'a>],
     entries: &[BodyEntry<'a>],
-    stage_plan: &mut [r::Stage],
+    stage_plan: &mut Vec<r::Stage>,
     context: &dyn Fn(String) -> String,
 ) -> Result<Option<f64>> {
     let mut stack = Stack { cursor_m: 0.0, previous_body: None, pending_shoulders: Vec::new() };
     let mut cd_override = None;
     let mut index_in_entries = 0;
+    // The axial stages in order, each followed by the stages flown beside it.
+    let axial = std::mem::take(stage_plan);
     for (stage_index, stage) in active_axial.iter().enumerate() {
         builder.stage_number = stage.number;
-        if let Some(planned) = stage_plan.get_mut(stage_index) {
-            planned.first_component = builder.design.components.len();
-        }
+        let mut planned = axial.get(stage_index).cloned().unwrap_or_else(|| r::Stage {
+            name: stage.stage.name.clone(),
+            first_component: 0,
+            separation: r::Separation { event: r::SeparationEvent::Never, delay_s: 0.0 },
+            beside: None,
+        });
+        planned.first_component = builder.design.components.len();
+        stage_plan.push(planned);
+        builder.stage_keys.push(stage.number);
         let stage_front_m = stack.cursor_m;
         for child in &stage.stage.children {
             let entry = &entries[index_in_entries];
             index_in_entries += 1;
             stack_body_part(builder, &mut stack, stage.number, child, entry, context)?;
         }
+        // A shoulder aft of the last body part has nothing to slide into: it stays on that part.
+        if stage_index + 1 == active_axial.len() {
+            if let Some((host, room)) = stack.previous_body {
+                for (name, kind) in std::mem::take(&mut stack.pending_shoulders) {
+                    builder.push(&name, fit_inside(kind, room), Some(host), r::Overrides::default());
+                }
+            }
+        }
         if let Some(cd) = stage_overrides(builder, stage, active_axial.len(), stage_front_m) {
             cd_override = Some(cd);
         }
+        builder.add_side_groups(stage_plan, context)?;
     }
-    // A shoulder aft of the last body part has nothing to slide into: it stays on that part.
+    // One stage and nothing beside it: a rocket of one stage.
+    if stage_plan.len() == 1 {
+        stage_plan.clear();
+        builder.stage_keys.clear();
+    }
+    Ok(cd_override)
+}
+
+/// The body parts of a set flown beside the stack, from its front aft, each with its
+/// shoulders and the parts it holds, as the stack's are.
+pub(super) fn stack_beside_parts<'a>(
+    builder: &mut Builder<'a>,
+    stage_number: u32,
+    children: &'a [OrkComponent],
+    entries: &[BodyEntry<'a>],
+    front_m: f64,
+    context: &dyn Fn(String) -> String,
+) -> Result<()> {
+    let mut stack = Stack { cursor_m: front_m, previous_body: None, pending_shoulders: Vec::new() };
+    for (child, entry) in children.iter().zip(entries) {
+        stack_body_part(builder, &mut stack, stage_number, child, entry, context)?;
+    }
     if let Some((host, room)) = stack.previous_body {
         for (name, kind) in std::mem::take(&mut stack.pending_shoulders) {
             builder.push(&name, fit_inside(kind, room), Some(host), r::Overrides::default());
         }
     }
-    Ok(cd_override)
+    Ok(())
 }
 
 /// One body part on the stack: the part, the shoulders waiting for it, its own shoulders, the
@@ -322,7 +372,7 @@ fn fit_inside(kind: RKind, room_m: f64) -> RKind {
 /// does (a tube takes the radius of the part before it, else after it). The value a file caches
 /// after `auto` is used only where no neighbour gives one: some files (OpenRocket 22.02 betas)
 /// cache a wrong one.
-fn resolve_body_radii(entries: &mut [BodyEntry<'_>]) {
+pub(super) fn resolve_body_radii(entries: &mut [BodyEntry<'_>]) {
     let given = |length: &AutoLength| match length {
         AutoLength::Value { length_m } => Some(*length_m),
         AutoLength::Auto { .. } => None,

@@ -257,8 +257,12 @@ fn boosters_beside_the_stack_add_their_mass_drag_and_thrust_and_drop_at_their_bu
     let m = |row: &hpr_engine::flight::Sample| row.get("mass_kg").unwrap();
     let (up, down) = (event(top, EventKind::Separation).sample, event(boosters, EventKind::Separation).sample);
     assert!((m(stack) - m(&up) - 2.0 * m(&down)).abs() < 1e-9 * m(stack), "{} {} {}", m(stack), m(&up), m(&down));
-    // The same flight bit for bit.
+    // The same flight bit for bit, and again from the design's JSON, which carries the set.
     assert_eq!(fly(&two).unwrap().to_json().unwrap(), flight.to_json().unwrap());
+    let json = serde_json::to_string(two.design()).unwrap();
+    assert!(json.contains("\"beside\":{\"count\":2,\"radial_m\":0.05"), "{json}");
+    let back = Rocket::from_design(serde_json::from_str(&json).unwrap()).unwrap();
+    assert_eq!(fly(&back).unwrap().to_json().unwrap(), flight.to_json().unwrap());
 }
 
 #[test]

@@ -11,7 +11,7 @@ use super::integrator::{
 };
 use super::metrics::{self, EnvelopeFlag, Landing, RowExtremes, Summary};
 use super::recording::{Recording, Sample, COLUMN_COUNT};
-use super::schedule::Schedule;
+use super::schedule::{bends_ending_steps, Schedule};
 use super::state::{self, QUATERNION};
 use super::{FlightOptions, RailExit};
 use crate::airframe::{Airframe, Trigger};
@@ -228,8 +228,8 @@ pub fn fly_from(
     let ahead = |time_s: f64| if start.is_none() { time_s > liftoff_s } else { time_s >= liftoff_s };
 
     let mut nodes = Vec::new();
-    for time_s in airframe.thrust_breakpoints_s() {
-        if time_s.is_finite() && ahead(time_s) {
+    for time_s in bends_ending_steps(airframe.thrust_breakpoints_s()) {
+        if ahead(time_s) {
             nodes.push((time_s, Node::Kink));
         }
     }

@@ -1,9 +1,32 @@
 //! The flight's scheduled times (a thrust curve's bends, burnout, the charges and canopies),
 //! kept in time order so a step finds the next one by bisection and takes what falls due from
-//! the front: a curve of a million points costs a million steps' worth of work, not a million
-//! squared.
+//! the front, and the bends a step ends at at most one a tenth of a millisecond: a curve of a
+//! million points costs its sorting and a step per tenth of a millisecond of burn, not a million
+//! steps, nor a million squared.
 
 use std::collections::VecDeque;
+
+/// Bends of a thrust curve closer than this after the last one a step ends at are stepped
+/// across, s. A step ends at a bend because its error estimate cannot see a kink inside it (the
+/// book's How a flight is simulated); where a curve's points lie closer than this, as in a file
+/// sampled every microsecond, the steps still end every tenth of a millisecond, so the thrust
+/// is followed to a tenth of a millisecond and a flight's steps are bounded by its burn time,
+/// not by its curve's points. No catalogue curve but one has points this close.
+pub(super) const BEND_SPACING_S: f64 = 1e-4;
+
+/// The times of `bends_s` (a thrust curve's points, in any order) a step ends at, in time
+/// order: each finite bend at least [`BEND_SPACING_S`] after the last one kept.
+pub(super) fn bends_ending_steps(mut bends_s: Vec<f64>) -> Vec<f64> {
+    bends_s.retain(|t| t.is_finite());
+    bends_s.sort_by(f64::total_cmp);
+    let mut kept: Vec<f64> = Vec::with_capacity(bends_s.len().min(1 << 16));
+    for time_s in bends_s {
+        if kept.last().is_none_or(|&last| time_s - last >= BEND_SPACING_S) {
+            kept.push(time_s);
+        }
+    }
+    kept
+}
 
 /// What is scheduled, in time order; among what falls due together, in the order scheduled.
 #[derive(Debug, Clone, Default)]
@@ -72,6 +95,18 @@ mod tests {
         let taken: Vec<char> = std::iter::from_fn(|| schedule.take_due(2.0)).collect();
         assert_eq!(taken, ['b', 'c', 'e']);
         assert_eq!(schedule.next_after(2.0), f64::INFINITY);
+    }
+
+    #[test]
+    fn bends_closer_than_the_spacing_are_stepped_across() {
+        // Sorted, repeats and NaN left out, and a curve sampled every microsecond ends a step
+        // every tenth of a millisecond.
+        assert_eq!(bends_ending_steps(vec![0.3, f64::NAN, 0.1, 0.3, 0.2]), [0.1, 0.2, 0.3]);
+        let dense: Vec<f64> = (0..=10_000).map(|i| f64::from(i) * 1e-6).collect();
+        let kept = bends_ending_steps(dense);
+        assert!((95..=101).contains(&kept.len()), "{} bends kept", kept.len());
+        let gaps_s: Vec<f64> = kept.windows(2).map(|pair| pair[1] - pair[0]).collect();
+        assert!(gaps_s.iter().all(|&gap| (BEND_SPACING_S..BEND_SPACING_S + 1.5e-6).contains(&gap)), "{gaps_s:?}");
     }
 
     #[test]

@@ -174,3 +174,19 @@ fn sim_flies_every_registered_wind_and_gravity_by_name() {
         "error: the gravity `constant` has no parameter `g`; its parameters are: g_m_s2\n"
     );
 }
+
+#[test]
+fn a_wind_speed_flag_replaces_a_weather_files_wind_and_keeps_its_air() {
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/../hpr-formats/tests/fixtures/weather/era5_like_netcdf4.nc");
+    let day = ["sim", "--weather", file, "--time", "2020-02-22T06:00Z", "--latitude", "47.5", "--longitude", "9"];
+    let text = |extra: &[&str]| {
+        let output = hpr(&[&day[..], extra].concat());
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        String::from_utf8(output.stdout).unwrap()
+    };
+    let files_wind = text(&[]);
+    assert!(files_wind.contains("; wind profile (4 levels of the same file);"), "{files_wind}");
+    let calm = text(&["--wind", "0"]);
+    assert!(calm.contains("; wind 0 m/s from 270°;"), "{calm}");
+    assert!(calm.contains("air profile (era5_like_netcdf4.nc at 2020-02-22T06:00Z"), "{calm}");
+}

@@ -134,3 +134,47 @@ fn the_descent_flown_at_the_terminal_velocity_lands_where_the_integrated_one_doe
     let error = String::from_utf8_lossy(&output.stderr);
     assert!(error.contains("--descent must be `integrated` or `terminal`, got `fast`"), "{error}");
 }
+
+const ENSEMBLE: &str =
+    concat!(env!("CARGO_MANIFEST_DIR"), "/../hpr-formats/tests/fixtures/weather/ensemble_netcdf4.nc");
+
+#[test]
+fn an_ensemble_files_members_are_drawn_per_flight_the_same_on_one_thread_and_two() {
+    let dir = std::env::temp_dir().join(format!("hpr-mc-ensemble-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let site = ["--weather", ENSEMBLE, "--time", "2020-02-22T06:00Z", "--latitude", "47.5", "--longitude", "9"];
+    let export = |threads: &str| {
+        let path = dir.join(format!("run-{threads}.csv"));
+        let output = Command::new(env!("CARGO_BIN_EXE_hpr"))
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["mc", "--runs", "8", "--seed", "5", "--impulse-sd", "0.03", "--elevation", "400"])
+            .args(site)
+            .args(["--export", path.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        let text = String::from_utf8(output.stdout).unwrap();
+        assert!(text.contains("air an ensemble of 2 members, one drawn per flight (ensemble_netcdf4.nc at"), "{text}");
+        std::fs::read_to_string(&path).unwrap()
+    };
+    let one = export("1");
+    assert_eq!(one, export("2"));
+    let lines: Vec<&str> = one.lines().collect();
+    let header: Vec<&str> = lines[2].split(',').collect();
+    let at = header.iter().position(|c| *c == "ensemble_member").expect("an ensemble_member column");
+    let members: Vec<&str> = lines[3..].iter().map(|line| line.split(',').nth(at).unwrap()).collect();
+    assert!(members.contains(&"0") && members.contains(&"1"), "{members:?}");
+    assert!(members.iter().all(|m| *m == "0" || *m == "1"), "{members:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+
+    // A member chosen flies that member alone: no column to draw.
+    let output = hpr(&[&["mc", "--runs", "2", "--ensemble-member", "1", "--elevation", "400"][..], &site].concat());
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(String::from_utf8_lossy(&output.stdout).contains("ensemble member 1: 4 levels"));
+    // A single flight needs its member.
+    let output = hpr(&[&["sim", "--elevation", "400"][..], &site].concat());
+    assert_eq!(
+        String::from_utf8_lossy(&output.stderr),
+        "error: the weather file holds 2 ensemble members: a flight flies one, chosen by --ensemble-member (0 to 1); `hpr mc` draws one per flight\n"
+    );
+}

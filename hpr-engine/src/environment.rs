@@ -39,6 +39,17 @@ pub struct Environment {
     gravity_name: String,
     wind_description: String,
     atmosphere_description: String,
+    /// An ensemble's members, when the environment holds several to draw from.
+    ensemble: Option<Ensemble>,
+}
+
+/// An ensemble's members (each a profile), and which of their air and wind still fly.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Ensemble {
+    members: Arc<Vec<ProfileAtmosphere>>,
+    air: bool,
+    wind: bool,
 }
 
 impl fmt::Debug for Environment {
@@ -70,6 +81,7 @@ impl Environment {
             gravity_name: "ellipsoidal".into(),
             wind_description: "calm".into(),
             atmosphere_description: "ussa1976".into(),
+            ensemble: None,
         })
     }
 
@@ -90,6 +102,7 @@ impl Environment {
             gravity_name: "a model given by value".into(),
             wind_description: "a model given by value".into(),
             atmosphere_description: "a model given by value".into(),
+            ensemble: None,
         })
     }
 
@@ -106,6 +119,7 @@ impl Environment {
         require_finite("the wind direction", from_deg, "deg")?;
         self.wind = constant_wind(speed_m_s, from_deg)?;
         self.wind_description = format!("{speed_m_s} m/s from {from_deg}°");
+        self.wind_replaced();
         Ok(self)
     }
 
@@ -113,6 +127,7 @@ impl Environment {
     pub fn with_wind_model(mut self, wind: Arc<dyn Wind>) -> Self {
         self.wind = wind;
         self.wind_description = "a wind model".into();
+        self.wind_replaced();
         self
     }
 
@@ -146,6 +161,7 @@ impl Environment {
             other => return Err(wrong_kind(other.kind(), "wind", name)),
         };
         self.wind_description = describe_named(name, &parameters);
+        self.wind_replaced();
         Ok(self)
     }
 
@@ -156,6 +172,7 @@ impl Environment {
             other => return Err(wrong_kind(other.kind(), "atmosphere", name)),
         };
         self.atmosphere_description = describe_named(name, &parameters);
+        self.air_replaced();
         Ok(self)
     }
 
@@ -166,7 +183,77 @@ impl Environment {
         self.wind_description = format!("profile ({} levels of the same file)", profile.levels().len());
         self.wind = Arc::new(profile.wind());
         self.atmosphere = Arc::new(profile);
+        self.ensemble = None;
         self
+    }
+
+    /// The same site holding an ensemble's `members` (a forecast's or a reanalysis's, each a
+    /// profile, at least two) for a Monte Carlo run to draw one from per flight. Until a member
+    /// is drawn or chosen ([`Environment::with_ensemble_member`]) the air is the first member's,
+    /// and a single flight refuses the environment. A wind or an atmosphere given afterwards
+    /// replaces the members' own (each member then brings only the other).
+    pub fn with_ensemble(self, members: Vec<ProfileAtmosphere>) -> Result<Self> {
+        if members.len() < 2 {
+            return Err(HprError::invalid(format!("an ensemble needs at least two members, got {}", members.len())));
+        }
+        let mut environment = self.with_profile(members[0].clone());
+        environment.atmosphere_description =
+            format!("an ensemble of {} members, one drawn per flight ({})", members.len(), members[0].describe());
+        environment.wind_description = "each ensemble member's own".into();
+        environment.ensemble = Some(Ensemble { members: Arc::new(members), air: true, wind: true });
+        Ok(environment)
+    }
+
+    /// The ensemble's members, when the environment holds several to draw from.
+    pub fn ensemble(&self) -> Option<&[ProfileAtmosphere]> {
+        self.ensemble.as_ref().map(|ensemble| ensemble.members.as_slice())
+    }
+
+    /// The same site in member `member` of its ensemble alone: the member's air and wind, less
+    /// whichever was replaced after the ensemble was given.
+    pub fn with_ensemble_member(mut self, member: usize) -> Result<Self> {
+        let ensemble = self
+            .ensemble
+            .take()
+            .ok_or_else(|| HprError::invalid("the environment holds no ensemble to choose a member of"))?;
+        let count = ensemble.members.len();
+        let profile = ensemble.members.get(member).ok_or_else(|| {
+            HprError::invalid(format!(
+                "ensemble member {member} asked for, but the ensemble holds {count} (0 to {})",
+                count - 1
+            ))
+        })?;
+        if ensemble.wind {
+            self.wind = Arc::new(profile.wind());
+            self.wind_description = format!("profile ({} levels of the same file)", profile.levels().len());
+        }
+        if ensemble.air {
+            self.atmosphere_description = format!("profile ({})", profile.describe());
+            self.atmosphere = Arc::new(profile.clone());
+        }
+        Ok(self)
+    }
+
+    /// Forgets that the wind is the ensemble's: a wind given after it replaces every member's.
+    fn wind_replaced(&mut self) {
+        if let Some(ensemble) = &mut self.ensemble {
+            ensemble.wind = false;
+        }
+        self.drop_spent_ensemble();
+    }
+
+    /// Forgets that the air is the ensemble's: an atmosphere given after it replaces every member's.
+    fn air_replaced(&mut self) {
+        if let Some(ensemble) = &mut self.ensemble {
+            ensemble.air = false;
+        }
+        self.drop_spent_ensemble();
+    }
+
+    fn drop_spent_ensemble(&mut self) {
+        if self.ensemble.as_ref().is_some_and(|ensemble| !ensemble.air && !ensemble.wind) {
+            self.ensemble = None;
+        }
     }
 
     /// The same site with a gravity model given as a value.
@@ -180,6 +267,7 @@ impl Environment {
     pub fn with_atmosphere_model(mut self, atmosphere: Arc<dyn Atmosphere>) -> Self {
         self.atmosphere = atmosphere;
         self.atmosphere_description = "a model given by value".into();
+        self.air_replaced();
         self
     }
 
@@ -251,6 +339,9 @@ struct EnvironmentJson {
     /// Absent from the JSON of an environment written before the words were kept.
     #[serde(default = "atmosphere_read_from_json")]
     atmosphere_description: String,
+    /// An ensemble's members; absent for an environment of one air.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    ensemble: Option<Ensemble>,
 }
 
 fn atmosphere_read_from_json() -> String {
@@ -269,6 +360,7 @@ impl Environment {
             gravity_name: self.gravity_name.clone(),
             wind_description: self.wind_description.clone(),
             atmosphere_description: self.atmosphere_description.clone(),
+            ensemble: self.ensemble.clone(),
         };
         serde_json::to_string(&json)
             .map_err(|error| HprError::Model(format!("an environment would not serialize: {error}")))
@@ -291,6 +383,7 @@ impl Environment {
             gravity_name: json.gravity_name,
             wind_description: json.wind_description,
             atmosphere_description: json.atmosphere_description,
+            ensemble: json.ensemble,
         })
     }
 }

@@ -150,3 +150,27 @@ fn a_file_that_is_not_weather_is_refused() {
     let text = hpr_formats::weather::read_profile(fixture("make_fixtures.py"), 47.5, 9.0, None, None).unwrap_err();
     assert_eq!(text.to_string(), "make_fixtures.py: expected a netCDF weather file (ERA5, GFS), found neither netCDF-3 nor netCDF-4 (HDF5) bytes");
 }
+
+#[test]
+fn an_environment_from_an_ensemble_file_holds_every_member_unless_one_is_chosen() {
+    use hpr_engine::environment::Environment;
+    use hpr_formats::weather::with_weather;
+    let site = || Environment::new(47.5, 9.0, 400.0).unwrap();
+    let time = Some("2020-02-22T06:00Z");
+    let all = with_weather(site(), fixture("ensemble_netcdf4.nc"), time, None).unwrap();
+    let members = all.ensemble().expect("an ensemble");
+    assert_eq!(members.len(), 2);
+    let file = PressureLevelFile::open(fixture("ensemble_netcdf4.nc")).unwrap();
+    let time_s = parse_iso8601_utc("2020-02-22T06:00Z").unwrap();
+    for (m, member) in members.iter().enumerate() {
+        assert_eq!(*member, file.profile(47.5, 9.0, time_s, Some(m)).unwrap());
+    }
+    assert!(all
+        .atmosphere_description()
+        .starts_with("an ensemble of 2 members, one drawn per flight (ensemble_netcdf4.nc"));
+    let chosen = with_weather(site(), fixture("ensemble_netcdf4.nc"), time, Some(1)).unwrap();
+    assert!(chosen.ensemble().is_none());
+    assert!(chosen.atmosphere_description().contains("ensemble member 1"), "{}", chosen.atmosphere_description());
+    let single = with_weather(site(), fixture("era5_like_netcdf4.nc"), time, None).unwrap();
+    assert!(single.ensemble().is_none());
+}

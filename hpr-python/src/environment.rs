@@ -36,7 +36,9 @@ use crate::pickling::reduce_to;
 ///         a wind given as well (``wind_speed_m_s``, ``wind=``, ``wind_model=``) replaces it.
 ///     time: the launch time in the weather file, ISO 8601 in UTC (``"2020-02-22T13:00Z"``);
 ///         between two of the file's times the air is interpolated linearly.
-///     ensemble_member: the member of a weather file that holds several (0, 1, ...).
+///     ensemble_member: the member of a weather file that holds several (0, 1, ...). Left
+///         out for such a file, the environment holds every member: a ``MonteCarlo`` run
+///         draws one per flight (its column ``ensemble_member``), and a ``Flight`` refuses it.
 ///
 /// Raises:
 ///     HprError: a value out of range, an unknown gravity model, a wind function that can't
@@ -98,12 +100,7 @@ impl PyEnvironment {
     ) -> PyResult<Self> {
         let mut inner = Environment::new(latitude_deg, longitude_deg, elevation_m).py()?.with_gravity(gravity).py()?;
         match weather {
-            Some(path) => {
-                let profile =
-                    hpr_formats::weather::read_profile(&path, latitude_deg, longitude_deg, time, ensemble_member)
-                        .py()?;
-                inner = inner.with_profile(profile);
-            }
+            Some(path) => inner = hpr_formats::weather::with_weather(inner, &path, time, ensemble_member).py()?,
             None if time.is_some() || ensemble_member.is_some() => {
                 return Err(hpr_error("time and ensemble_member pick from a weather file, and no weather= was given"));
             }

@@ -69,3 +69,37 @@ def test_the_weather_chapters_example_prints_what_it_printed_shared_data(monkeyp
     if bless():
         expected.write_text(out.getvalue())
     assert out.getvalue() == expected.read_text()
+
+
+ENSEMBLE = REPOSITORY / "hpr-formats" / "tests" / "fixtures" / "weather" / "ensemble_netcdf4.nc"
+
+
+def ensemble_site(**extra):
+    return hpr.Environment(47.5, 9.0, 400.0, weather=ENSEMBLE, time="2020-02-22T06:00Z", **extra)
+
+
+def test_an_ensemble_files_members_are_drawn_per_flight_of_a_monte_carlo_run():
+    site = ensemble_site()
+    assert site.atmosphere.startswith("an ensemble of 2 members, one drawn per flight (ensemble_netcdf4.nc")
+    run = hpr.MonteCarlo(first_rocket(), site, 1.8, runs=8, seed=5, impulse_sd_fraction=0.03)
+    assert run.columns[run.columns.index("parachute_1_lag_s") + 1] == "ensemble_member"
+    members = run["ensemble_member"]
+    assert set(members.tolist()) == {0.0, 1.0}
+    # Slices flown apart join into the same run, member for member.
+    parts = [
+        hpr.MonteCarlo(first_rocket(), site, 1.8, runs=8, seed=5, impulse_sd_fraction=0.03, flights=bounds)
+        for bounds in [(0, 3), (3, 8)]
+    ]
+    joined = parts[0].join([parts[1].flights_json()])
+    assert joined.to_csv() == run.to_csv()
+    # Member 1 of the fixture is 10 K warmer with 10 m/s more wind toward the east and north.
+    east = run["landing_east_m"]
+    assert east[members == 1.0].mean() > east[members == 0.0].mean() + 500.0
+
+
+def test_a_flight_needs_its_member_of_an_ensemble():
+    with pytest.raises(hpr.HprError, match=r"holds 2 ensemble members of a weather file: a flight flies one"):
+        hpr.Flight(first_rocket(), ensemble_site(), 1.8)
+    chosen = ensemble_site(ensemble_member=1)
+    assert "ensemble member 1" in chosen.atmosphere
+    assert hpr.Flight(first_rocket(), chosen, 1.8).apogee_m > 500.0

@@ -180,6 +180,9 @@ pub fn run(args: &McArgs) -> Result<String> {
     if args.sensitivity {
         text.push_str(&sensitivity_text(&figures.sensitivity()));
     }
+    if args.setup.weather.is_some() {
+        let _ = writeln!(text, "air {}", setup.environment.atmosphere_description());
+    }
     for path in &pictures {
         let _ = writeln!(text, "wrote {}", path.display());
     }

@@ -16,7 +16,7 @@ use hpr_engine::rocket::Rocket;
 use hpr_formats::example;
 use hpr_formats::from_file::{motor_from_name_or_file, rocket_from_file};
 use hpr_formats::size_limit::{read_text_file, InputKind};
-use hpr_formats::weather::read_profile;
+use hpr_formats::weather::with_weather;
 use hpr_models::drag::DragTable;
 
 use super::model_flag::parse_model_flag;
@@ -75,7 +75,8 @@ pub struct SetupArgs {
     /// of the file's times the air is interpolated linearly.
     #[arg(long, value_name = "ISO-8601")]
     pub time: Option<String>,
-    /// The ensemble member of a weather file that holds several (0, 1, ...).
+    /// The ensemble member of a weather file that holds several (0, 1, ...); `hpr mc` without
+    /// it draws a member per flight (the column `ensemble_member`), and `hpr sim` needs it.
     #[arg(long = "ensemble-member", value_name = "N")]
     pub ensemble_member: Option<usize>,
     /// A drag table (RocketPy's two-column CSV: Mach, C_D) that replaces the rocket's own C_D0.
@@ -161,15 +162,14 @@ impl SetupArgs {
             pick(self.wind_from, launch.wind_from_deg, defaults.wind_from_deg),
         )?;
         if let Some(weather) = &self.weather {
-            let site = environment.site();
-            let profile = read_profile(
-                weather,
-                site.latitude_deg,
-                site.longitude_deg,
-                self.time.as_deref(),
-                self.ensemble_member,
-            )?;
-            environment = environment.with_profile(profile);
+            environment = with_weather(environment, weather, self.time.as_deref(), self.ensemble_member)?;
+            // A wind speed given by flag replaces the file's wind, as a wind model does.
+            if let Some(speed_m_s) = wind_speed_m_s {
+                environment = environment.with_constant_wind(
+                    speed_m_s,
+                    pick(self.wind_from, launch.wind_from_deg, defaults.wind_from_deg),
+                )?;
+            }
         } else if self.time.is_some() || self.ensemble_member.is_some() {
             return Err(HprError::invalid(
                 "--time and --ensemble-member pick from a --weather file, and none was given",

@@ -48,6 +48,13 @@ pub struct SimArgs {
 pub fn run(args: &SimArgs) -> Result<String> {
     args.pictures.check()?;
     let Setup { rocket, environment, rail_length_m, mut options, notes } = args.setup.setup()?;
+    if let Some(members) = environment.ensemble() {
+        return Err(HprError::invalid(format!(
+            "the weather file holds {} ensemble members: a flight flies one, chosen by --ensemble-member (0 to {}); `hpr mc` draws one per flight",
+            members.len(),
+            members.len() - 1
+        )));
+    }
     options.interval_s = args.interval;
     if let Some(runs) = args.repeat {
         return timing(&rocket, &environment, rail_length_m, &options, runs, args.json);

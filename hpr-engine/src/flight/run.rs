@@ -170,6 +170,12 @@ pub fn fly_from(
     start: Option<Resume>,
     stop_at_s: f64,
 ) -> Result<Outcome> {
+    if let Some(members) = environment.ensemble() {
+        return Err(HprError::invalid(format!(
+            "the environment holds {} ensemble members of a weather file: a flight flies one (choose an ensemble member), a Monte Carlo run draws one per flight",
+            members.len()
+        )));
+    }
     let inclination = options.inclination_deg.to_radians();
     let heading = options.heading_deg.to_radians();
     let attitude = state::rail_attitude(inclination, heading);

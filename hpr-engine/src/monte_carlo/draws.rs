@@ -32,6 +32,15 @@ impl FlightRng {
     pub fn standard_normal(&mut self) -> f64 {
         StandardNormal.sample(&mut self.chacha)
     }
+
+    /// A whole number from 0 to `count` − 1 (`count` at least 1), each as likely to within
+    /// `count`/2⁶⁴: the top 64 bits of the next 64-bit output times `count` (Lemire 2019, "Fast
+    /// random integer generation in an interval", ACM TOMACS 29(1), without its rejection step,
+    /// so it takes exactly one output and its result is fixed by ChaCha20's alone).
+    pub fn below(&mut self, count: usize) -> usize {
+        use rand_chacha::rand_core::RngCore;
+        ((u128::from(self.chacha.next_u64()) * count as u128) >> 64) as usize
+    }
 }
 
 #[cfg(test)]
@@ -69,6 +78,25 @@ mod tests {
         // its first block begins 76 b8 e0 ad a0 f1 3d 90 (RFC 8439 Appendix A.1, test vector 1).
         let mut rng = FlightRng::new(0, 0);
         assert_eq!(rng.chacha.next_u64().to_le_bytes(), [0x76, 0xb8, 0xe0, 0xad, 0xa0, 0xf1, 0x3d, 0x90]);
+    }
+
+    #[test]
+    fn whole_numbers_below_a_count_cover_it_evenly_and_are_pinned() {
+        let mut rng = FlightRng::new(2026, 0);
+        let first: Vec<usize> = (0..8).map(|_| rng.below(5)).collect();
+        // Recorded once; ChaCha20's stream alone fixes them (no sampler crate in between).
+        assert_eq!(first, [4, 4, 0, 3, 4, 0, 4, 1]);
+        // The first is the top of the stream's first output times 5, worked by hand here.
+        use rand::RngCore;
+        let word = FlightRng::new(2026, 0).chacha.next_u64();
+        assert_eq!(first[0], (word / (u64::MAX / 5 + 1)) as usize);
+        let mut counts = [0_usize; 5];
+        for _ in 0..50_000 {
+            counts[rng.below(5)] += 1;
+        }
+        // Each count is 10 000 ± 89 (one sd of a binomial); 5 sd either way would be a fault.
+        assert!(counts.iter().all(|&c| c.abs_diff(10_000) < 450), "{counts:?}");
+        assert_eq!(FlightRng::new(1, 1).below(1), 0);
     }
 
     #[test]

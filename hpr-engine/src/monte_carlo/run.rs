@@ -187,7 +187,12 @@ impl MonteCarlo {
         options: &MonteCarloOptions,
     ) -> Result<Self> {
         options.dispersion.validate()?;
-        let nominal_flight = Flight::new(rocket, environment, rail_length_m, options.flight.clone())?;
+        // An ensemble's nominal flight flies its first member (a forecast ensemble's control).
+        let nominal_environment = match environment.ensemble() {
+            Some(_) => environment.clone().with_ensemble_member(0)?,
+            None => environment.clone(),
+        };
+        let nominal_flight = Flight::new(rocket, &nominal_environment, rail_length_m, options.flight.clone())?;
         let nominal = nominal_flight.summary().clone();
         let mut outcome_columns: Vec<String> = outcome_values(&nominal).into_iter().map(|(name, _)| name).collect();
         // A staged run keeps each body's landing too, to map each body's own scatter.
@@ -200,14 +205,15 @@ impl MonteCarlo {
             dispersion: options.dispersion,
             outcome_columns,
             nominal,
-            input_columns: input_columns(rocket),
+            input_columns: input_columns(rocket, environment),
             flights: Vec::new(),
         })
     }
 
-    /// The names of the inputs a run of `rocket` draws, in the order they are drawn.
+    /// The names of the inputs a run of `rocket` draws, in the order they are drawn (in an
+    /// ensemble's environment `ensemble_member` comes last: see [`MonteCarlo::input_columns`]).
     pub fn input_column_names(rocket: &Rocket) -> Vec<String> {
-        input_columns(rocket)
+        rocket_input_columns(rocket)
     }
 
     /// How many flights flew.
@@ -274,7 +280,7 @@ impl MonteCarlo {
     /// The inputs flight `index` of a run with these options draws, in the order of
     /// [`MonteCarlo::input_columns`], without flying it.
     pub fn drawn_inputs(rocket: &Rocket, options: &MonteCarloOptions, index: usize) -> Vec<f64> {
-        draw(rocket, options, index).columns
+        draw(rocket, options, None, index).columns
     }
 
     /// Each scattered input's effect on the apogee, top speed, rail exit speed and landing, over
@@ -284,10 +290,10 @@ impl MonteCarlo {
     }
 
     /// Flies one flight of a run with these options, with `inputs` (in the order of
-    /// [`MonteCarlo::input_column_names`]) in place of what its stream would draw, and returns
-    /// its summary: a single flight at chosen inputs, to check a run's sensitivities by finite
-    /// differences. An input whose deviation in `options` is zero is flown at its nominal
-    /// value, as in a run.
+    /// [`MonteCarlo::input_column_names`], and the ensemble member last in an ensemble's
+    /// environment) in place of what its stream would draw, and returns its summary: a single
+    /// flight at chosen inputs, to check a run's sensitivities by finite differences. An input
+    /// whose deviation in `options` is zero is flown at its nominal value, as in a run.
     pub fn fly_inputs(
         rocket: &Rocket,
         environment: &Environment,
@@ -295,7 +301,7 @@ impl MonteCarlo {
         options: &MonteCarloOptions,
         inputs: &[f64],
     ) -> Result<Summary> {
-        let columns = input_columns(rocket);
+        let columns = input_columns(rocket, environment);
         if inputs.len() != columns.len() {
             return Err(HprError::invalid(format!(
                 "a flight of this rocket takes {} inputs ({}), got {}",
@@ -305,7 +311,7 @@ impl MonteCarlo {
             )));
         }
         options.dispersion.validate()?;
-        let drawn = drawn_from_columns(rocket, inputs.to_vec());
+        let drawn = drawn_from_columns(rocket, environment.ensemble().map(<[_]>::len), inputs.to_vec())?;
         let (dispersed, environment, flight_options) = dispersed_inputs(rocket, environment, options, &drawn)?;
         fly_summary(&dispersed, &environment, rail_length_m, &flight_options)
     }
@@ -324,8 +330,21 @@ fn check_runs(runs: usize) -> Result<()> {
     }
 }
 
-/// The drawn inputs' names, in the order they are drawn.
-fn input_columns(rocket: &Rocket) -> Vec<String> {
+/// The drawn inputs' names, in the order they are drawn: the rocket's and the rail's, then
+/// `ensemble_member` where the environment holds an ensemble.
+fn input_columns(rocket: &Rocket, environment: &Environment) -> Vec<String> {
+    let mut columns = rocket_input_columns(rocket);
+    if environment.ensemble().is_some() {
+        columns.push(ENSEMBLE_MEMBER.into());
+    }
+    columns
+}
+
+/// The input column of the ensemble member a flight flew (a label, 0, 1, ..., not a quantity).
+pub const ENSEMBLE_MEMBER: &str = "ensemble_member";
+
+/// The inputs every run of `rocket` draws, in the order they are drawn.
+fn rocket_input_columns(rocket: &Rocket) -> Vec<String> {
     let mut columns: Vec<String> = ["mass_scale", "cg_shift_m", "drag_scale"].map(String::from).into();
     for k in 1..=rocket.motors().len() {
         columns.extend([
@@ -407,11 +426,15 @@ struct Drawn {
     inclination_deg: f64,
     heading_deg: f64,
     lags_s: Vec<f64>,
+    /// The ensemble member flown, in an ensemble's environment.
+    ensemble_member: Option<usize>,
 }
 
 /// Draws every input of flight `index`, in a fixed order, whether or not it is scattered, so
-/// turning one input's scatter on or off leaves the others' draws as they were.
-fn draw(rocket: &Rocket, options: &MonteCarloOptions, index: usize) -> Drawn {
+/// turning one input's scatter on or off leaves the others' draws as they were. Of an ensemble
+/// of `members`, the member is drawn last (uniform over them), so the other inputs are drawn as
+/// in a run without an ensemble.
+fn draw(rocket: &Rocket, options: &MonteCarloOptions, members: Option<usize>, index: usize) -> Drawn {
     let d = &options.dispersion;
     let mut rng = FlightRng::new(options.seed, index as u64);
     let mass_scale = 1.0 + d.mass_sd_fraction * rng.standard_normal();
@@ -433,6 +456,7 @@ fn draw(rocket: &Rocket, options: &MonteCarloOptions, index: usize) -> Drawn {
     let heading_deg = options.flight.heading_deg + d.heading_sd_deg * rng.standard_normal();
     let lags_s: Vec<f64> =
         rocket.parachute_devices().iter().map(|p| p.lag_s + d.deployment_lag_sd_s * rng.standard_normal()).collect();
+    let ensemble_member = members.map(|count| rng.below(count));
     drawn_with_columns(
         mass_scale,
         cg_shift_m,
@@ -440,11 +464,26 @@ fn draw(rocket: &Rocket, options: &MonteCarloOptions, index: usize) -> Drawn {
         motors,
         [wind_speed_scale, wind_from_shift_deg, inclination_deg, heading_deg],
         lags_s,
+        ensemble_member,
     )
 }
 
-/// The draws that `columns` (in the order of [`input_columns`]) hold.
-fn drawn_from_columns(rocket: &Rocket, columns: Vec<f64>) -> Drawn {
+/// The draws that `columns` (in the order of [`input_columns`]) hold, the last the member of an
+/// ensemble of `members` when there is one.
+fn drawn_from_columns(rocket: &Rocket, members: Option<usize>, mut columns: Vec<f64>) -> Result<Drawn> {
+    let ensemble_member = match members {
+        None => None,
+        Some(count) => {
+            let member = columns.pop().unwrap_or(f64::NAN);
+            if !(member >= 0.0 && member < count as f64 && member.fract() == 0.0) {
+                return Err(HprError::invalid(format!(
+                    "the ensemble member must be a whole number from 0 to {}, got {member}",
+                    count - 1
+                )));
+            }
+            Some(member as usize)
+        }
+    };
     let motor_count = rocket.motors().len();
     let motors = rocket
         .motors()
@@ -458,7 +497,7 @@ fn drawn_from_columns(rocket: &Rocket, columns: Vec<f64>) -> Drawn {
     let wind_at = 3 + 3 * motor_count;
     let wind_and_rail = [columns[wind_at], columns[wind_at + 1], columns[wind_at + 2], columns[wind_at + 3]];
     let lags_s = columns[wind_at + 4..].to_vec();
-    drawn_with_columns(columns[0], columns[1], columns[2], motors, wind_and_rail, lags_s)
+    Ok(drawn_with_columns(columns[0], columns[1], columns[2], motors, wind_and_rail, lags_s, ensemble_member))
 }
 
 /// The draws with their columns, in the order of [`input_columns`].
@@ -469,6 +508,7 @@ fn drawn_with_columns(
     motors: Vec<(f64, f64, Option<f64>)>,
     [wind_speed_scale, wind_from_shift_deg, inclination_deg, heading_deg]: [f64; 4],
     lags_s: Vec<f64>,
+    ensemble_member: Option<usize>,
 ) -> Drawn {
     let mut columns = vec![mass_scale, cg_shift_m, drag_scale];
     for (impulse, burn_time, delay) in &motors {
@@ -476,6 +516,7 @@ fn drawn_with_columns(
     }
     columns.extend([wind_speed_scale, wind_from_shift_deg, inclination_deg, heading_deg]);
     columns.extend(&lags_s);
+    columns.extend(ensemble_member.map(|member| member as f64));
     Drawn {
         columns,
         mass_scale,
@@ -487,6 +528,7 @@ fn drawn_with_columns(
         inclination_deg,
         heading_deg,
         lags_s,
+        ensemble_member,
     }
 }
 
@@ -498,7 +540,8 @@ fn fly_one(
     slots: &OutcomeSlots,
     index: usize,
 ) -> Result<FlightResult> {
-    fly_drawn(rocket, environment, rail_length_m, options, slots, index, draw(rocket, options, index))
+    let drawn = draw(rocket, options, environment.ensemble().map(<[_]>::len), index);
+    fly_drawn(rocket, environment, rail_length_m, options, slots, index, drawn)
 }
 
 /// Flies flight `index` with the inputs `drawn`.
@@ -572,7 +615,11 @@ fn dispersed_inputs(
     // The nominal rocket's compiled form with these parts changed (not compiled again).
     let dispersed = rocket.with_dispersed_parts(DispersedParts { structure, motors, lags_s })?;
 
-    let mut environment = environment.clone();
+    // The member's air and wind, before the wind is scattered.
+    let mut environment = match drawn.ensemble_member {
+        Some(member) => environment.clone().with_ensemble_member(member)?,
+        None => environment.clone(),
+    };
     if d.wind_sd_fraction > 0.0 || d.wind_from_sd_deg > 0.0 {
         if drawn.wind_speed_scale < 0.0 {
             return Err(HprError::invalid("the drawn wind speed is below zero"));

@@ -7,7 +7,9 @@
 //! in input `j` with the others held, `b_j σ_j` what one standard deviation of the input moves
 //! it, and `(b_j σ_j)² / var(y)` the share of the outcome's variance the input explains if the
 //! inputs are independent (they are drawn so). What the plane leaves (`1 − R²`) is the share
-//! the linear model does not explain: curvature, interactions and inputs not scattered.
+//! the linear model does not explain: curvature, interactions and inputs not scattered. The
+//! ensemble member a flight flew is a label, not a quantity (member 2 is not twice member 1), so
+//! it is left out of the plane, and what the members move falls into that share.
 //! Confidence is the slope's 95% interval, `b_j ± t·se(b_j)`, from the residual variance and
 //! `(XᵀX)⁻¹` (Montgomery, Peck and Vining, *Introduction to Linear Regression Analysis*, 5th
 //! ed., §3.3), with the normal quantile 1.96 for `t` (the runs are large: with 100 flights and
@@ -20,6 +22,8 @@
 
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
+
+use super::run::ENSEMBLE_MEMBER;
 
 /// The outcomes a sensitivity table explains, by column name.
 pub const SENSITIVITY_OUTCOMES: [&str; 6] =
@@ -136,7 +140,8 @@ impl SensitivityAccumulator {
         let p_all = self.input_names.len();
         let c = |i: usize, j: usize| self.comoment[i * width + j];
         // Only inputs that varied can be fitted (an unscattered input is one number).
-        let scattered: Vec<usize> = (0..p_all).filter(|&j| c(j, j) > 0.0).collect();
+        let scattered: Vec<usize> =
+            (0..p_all).filter(|&j| c(j, j) > 0.0 && self.input_names[j] != ENSEMBLE_MEMBER).collect();
         let inputs: Vec<String> = scattered.iter().map(|&j| self.input_names[j].clone()).collect();
         let p = scattered.len();
         let mut table = Sensitivity { flights: self.count, inputs, outcomes: Vec::new() };

@@ -18,8 +18,11 @@ use crate::pickling::reduce_to;
 ///     latitude_deg: the site's geodetic latitude, degrees north (-90 to 90).
 ///     longitude_deg: its longitude, degrees east (negative in the Americas).
 ///     elevation_m: the pad's height above sea level, m.
-///     wind_speed_m_s: a wind the same at every height, m/s (calm by default).
-///     wind_from_deg: where that wind blows from, degrees clockwise from north (0 by default).
+///     wind_speed_m_s: a wind the same at every height, m/s (calm by default); given with
+///         ``wind_from_deg``.
+///     wind_from_deg: where that wind blows from, degrees clockwise from north; given with
+///         ``wind_speed_m_s`` (one without the other raises: a direction of 0, north, is not
+///         assumed).
 ///     gravity: ``"ellipsoidal"`` (the default: WGS 84 normal gravity, turning with the
 ///         rocket's position over the ellipsoid), ``"vertical"`` (the same size, straight
 ///         down) or ``"vertical_taylor"`` (RocketPy's formula).
@@ -42,7 +45,8 @@ use crate::pickling::reduce_to;
 ///
 /// Raises:
 ///     HprError: a value out of range, an unknown gravity model, a wind function that can't
-///         be called, or one given beside ``wind_speed_m_s`` or ``wind_from_deg``; a weather
+///         be called, or one given beside ``wind_speed_m_s`` or ``wind_from_deg``; a wind
+///         speed without its direction or a direction without its speed; a weather
 ///         file that can't be read, a time outside it or a site outside its grid.
 #[pyclass(name = "Environment", module = "hpr", frozen)]
 #[derive(Debug, Clone)]
@@ -133,12 +137,22 @@ impl PyEnvironment {
                 wind_failure = Some(failure);
                 wind_function = Some(Arc::new(function.clone().unbind()));
             }
-            None => {
-                if wind_speed_m_s.is_some() || wind_from_deg.is_some() {
-                    inner =
-                        inner.with_constant_wind(wind_speed_m_s.unwrap_or(0.0), wind_from_deg.unwrap_or(0.0)).py()?;
+            // A constant wind is a speed and a direction: one without the other is refused,
+            // not flown with a calm or a north wind in its place.
+            None => match (wind_speed_m_s, wind_from_deg) {
+                (Some(speed_m_s), Some(from_deg)) => inner = inner.with_constant_wind(speed_m_s, from_deg).py()?,
+                (Some(speed_m_s), None) => {
+                    return Err(hpr_error(format!(
+                        "a constant wind needs wind_from_deg, where it blows from, beside wind_speed_m_s={speed_m_s}, got none"
+                    )))
                 }
-            }
+                (None, Some(from_deg)) => {
+                    return Err(hpr_error(format!(
+                        "a constant wind needs wind_speed_m_s beside wind_from_deg={from_deg}, got none"
+                    )))
+                }
+                (None, None) => {}
+            },
         }
         Ok(Self { inner, wind_failure, wind_function })
     }

@@ -60,8 +60,8 @@ use crate::rocket::PyRocket;
 ///         notebook, ``pip install hpr-sim[progress]``); not with ``flights``.
 ///
 /// Raises:
-///     HprError: a standard deviation negative or not finite (named), a run count out of
-///         range, a drag function beside a drag table, a nominal flight that can't fly, or
+///     HprError: a standard deviation negative or not finite (named), a ``runs``, ``seed``
+///         or ``flights`` bound below zero or too large (named), a drag function beside a drag table, a nominal flight that can't fly, or
 ///         ``progress`` with ``flights``.
 ///     ImportError: ``progress=True`` without tqdm installed.
 #[pyclass(name = "MonteCarlo", module = "hpr", frozen, mapping)]
@@ -88,8 +88,8 @@ impl PyMonteCarlo {
         rocket: PyRef<'_, PyRocket>,
         environment: PyRef<'_, PyEnvironment>,
         rail_length_m: f64,
-        runs: usize,
-        seed: u64,
+        runs: i128,
+        seed: i128,
         inclination_deg: f64,
         heading_deg: f64,
         drag_table: Option<PyRef<'_, PyDragTable>>,
@@ -105,9 +105,20 @@ impl PyMonteCarlo {
         inclination_sd_deg: f64,
         heading_sd_deg: f64,
         deployment_lag_sd_s: f64,
-        flights: Option<(usize, usize)>,
+        flights: Option<(i128, i128)>,
         progress: bool,
     ) -> PyResult<Self> {
+        // Taken as Python's unbounded ints, so a value out of range is an HprError naming its
+        // argument rather than pyo3's OverflowError naming none.
+        let runs = whole_number("runs", runs, usize::MAX)?;
+        let seed = whole_number("seed", seed, u64::MAX)?;
+        let flights = match flights {
+            Some((start, stop)) => Some((
+                whole_number("flights' start", start, usize::MAX)?,
+                whole_number("flights' stop", stop, usize::MAX)?,
+            )),
+            None => None,
+        };
         let drag_failure = Failure::default();
         // The same drag as a Flight of these arguments (and `hpr mc`) flies.
         let drag_model = drag_override(&rocket, drag_table, drag, &drag_failure)?;
@@ -365,4 +376,11 @@ impl ProgressBar {
     fn close(self, py: Python<'_>) -> PyResult<()> {
         self.bar.call_method0(py, "close").map(|_| ())
     }
+}
+
+/// `value` as a whole number type whose largest value is `max`, or an HprError naming `what`
+/// with the range expected.
+fn whole_number<T: TryFrom<i128> + std::fmt::Display>(what: &str, value: i128, max: T) -> PyResult<T> {
+    T::try_from(value)
+        .map_err(|_| crate::errors::hpr_error(format!("{what} must be a whole number from 0 to {max}, got {value}")))
 }

@@ -150,7 +150,7 @@ impl PyRocket {
     ///     wall_m: the wall's thickness, m, for a hollow nose; solid without.
     ///     parameter: an ogive's radius ratio (1, a tangent ogive, by default), a Haack series'
     ///         C (0, the von Kármán, by default), a power series' exponent or a parabolic
-    ///         series' K (which those two need).
+    ///         series' K (which those two need); refused on a conical or elliptical nose.
     ///     shoulder_length_m: the shoulder's length, m; no shoulder without.
     ///     shoulder_wall_m: the shoulder's wall, m (the nose's wall, or 2 mm for a solid nose,
     ///         by default).
@@ -455,7 +455,13 @@ impl PyRocket {
     ///     motor: the motor's number, for ``trigger="motor_delay"`` (0, the first, by default).
     ///     lag_s: from the charge firing to fully open, s (0 by default).
     ///     released_by: another parachute's number: this one is cut away once that one is
-    ///         fully open (as RocketPy flies one parachute at a time).
+    ///         fully open (as RocketPy flies one parachute at a time). One added already or
+    ///         the next one to be added (a drogue cut away by the main added after it).
+    ///
+    /// Raises:
+    ///     HprError: a value out of range; ``altitude_m``, ``time_s`` or ``motor`` beside a
+    ///         trigger that does not use it; a ``released_by`` naming itself or a parachute
+    ///         past the next one to be added.
     #[pyo3(signature = (name, *, canopy=None, diameter_m=None, drag_coefficient=None, cd_s_m2=None, trigger="apogee", altitude_m=None, time_s=None, motor=0, lag_s=0.0, released_by=None))]
     #[allow(clippy::too_many_arguments)]
     fn add_parachute(

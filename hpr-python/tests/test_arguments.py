@@ -71,8 +71,10 @@ def test_an_ambiguous_or_unknown_motor_names_the_candidates():
 
 
 def test_a_parachute_released_by_one_that_isnt_there_is_refused_when_it_flies(rocket, site):
-    # A parachute may be released by one added after it (the drogue by the main), so the number
-    # is checked once the rocket flies.
-    rocket.add_parachute("drogue", cd_s_m2=1.0, released_by=9)
-    with pytest.raises(hpr.HprError, match="parachute `drogue` is released by parachute 9, but that must be another"):
+    # A parachute may be released by the next one to be added (the drogue by the main), so a
+    # next one never added is refused once the rocket flies (one further on when it is added:
+    # regressions/test_issue_12_case_12_arguments.py).
+    released = rocket.add_parachute("drogue", cd_s_m2=1.0, released_by=2)
+    assert released == 1
+    with pytest.raises(hpr.HprError, match="parachute `drogue` is released by parachute 2, but that must be another"):
         hpr.Flight(rocket, site, 1.8)

@@ -54,7 +54,7 @@ def test_a_site_out_of_range_is_refused(arguments, message):
 
 def test_a_negative_wind_speed_is_refused():
     with pytest.raises(hpr.HprError, match="wind speed"):
-        hpr.Environment(0.0, 0.0, 0.0, wind_speed_m_s=-1.0)
+        hpr.Environment(0.0, 0.0, 0.0, wind_speed_m_s=-1.0, wind_from_deg=0.0)
 
 
 def test_a_wind_function_beside_a_constant_wind_is_refused():

@@ -41,7 +41,7 @@ def test_a_design_files_rocket_keeps_its_drag_and_configuration():
     path = REPOSITORY / "validation/designs/rocketpy-calisto-tests-motor-at-minus-1.373.json"
     rocket = hpr.Rocket.from_file(str(path))
     rocket.add_parachute("drogue", cd_s_m2=1.0, lag_s=1.5)
-    site = hpr.Environment(32.990254, -106.974998, 1400.0, wind_speed_m_s=2.0)
+    site = hpr.Environment(32.990254, -106.974998, 1400.0, wind_speed_m_s=2.0, wind_from_deg=0.0)
     shipped = pickle.loads(pickle.dumps(rocket))
     assert shipped.configuration == rocket.configuration
     assert shipped.notes == rocket.notes

@@ -254,7 +254,7 @@ impl Rocket {
         options: NoseOptions,
     ) -> Result<usize> {
         hpr_api::require_positive("a nose's length", length_m, "m")?;
-        let profile = Profile::new(shape, options.parameter)?;
+        let profile = Profile::new(shape, used_parameter("a nose", shape, options.parameter)?)?;
         let material = material(material_id)?;
         let shoulder = match options.shoulder_length_m {
             None => {
@@ -314,7 +314,8 @@ impl Rocket {
         if !options.solid {
             hpr_api::require_positive("a transition's wall", wall_m, "m")?;
         }
-        let profile = Profile::new(options.shape.unwrap_or(NoseShape::Conical), options.parameter)?;
+        let shape = options.shape.unwrap_or(NoseShape::Conical);
+        let profile = Profile::new(shape, used_parameter("a transition", shape, options.parameter)?)?;
         let transition = Transition {
             profile,
             length_m,
@@ -503,6 +504,7 @@ impl Rocket {
                 )))
             }
         };
+        check_parachute_arguments(name, &trigger, &options, self.design.parachutes.len())?;
         self.add_parachute_device(Parachute {
             name: name.to_string(),
             drag,
@@ -511,6 +513,52 @@ impl Rocket {
             released_by: options.released_by,
             stage: self.design.stages.len().saturating_sub(1),
         })
+    }
+}
+
+/// The shape parameter a builder call gave, refused on a shape that has none (a cone, an
+/// ellipse): a number the drawing and the flight would ignore is a mistake to point out. (The
+/// `.ork` reader passes OpenRocket's stored parameter of every shape, used or not.)
+fn used_parameter(part: &str, shape: NoseShape, parameter: Option<f64>) -> Result<Option<f64>> {
+    match (shape, parameter) {
+        (NoseShape::Conical | NoseShape::Elliptical, Some(value)) => Err(HprError::invalid(format!(
+            "{part} of {shape} shape takes no parameter (the shape has none), got parameter {value}"
+        ))),
+        _ => Ok(parameter),
+    }
+}
+
+/// A parachute's arguments that its trigger would not use are refused, not ignored, and so is
+/// a `released_by` that can't come to name another parachute: the parachutes added already or
+/// the next one to be added (a drogue cut away by the main added after it), `count` being how
+/// many were added before this one. One naming the next that is never added is refused when
+/// the rocket flies.
+fn check_parachute_arguments(name: &str, trigger: &Trigger, options: &ParachuteOptions, count: usize) -> Result<()> {
+    let unused = |argument: &str, value: String, wanted: &str| {
+        Err(HprError::invalid(format!(
+            "parachute `{name}`'s {argument} goes with trigger `{wanted}`, got {argument} {value} with trigger `{}`",
+            options.trigger
+        )))
+    };
+    if let (Some(altitude_m), false) = (options.altitude_m, matches!(trigger, Trigger::Altitude { .. })) {
+        return unused("altitude_m", format!("{altitude_m}"), "altitude");
+    }
+    if let (Some(time_s), false) = (options.time_s, matches!(trigger, Trigger::Time { .. })) {
+        return unused("time_s", format!("{time_s}"), "time");
+    }
+    if options.motor != 0 && !matches!(trigger, Trigger::MotorDelay { .. }) {
+        return unused("motor", options.motor.to_string(), "motor_delay");
+    }
+    match options.released_by {
+        Some(releaser) if releaser > count + 1 => {
+            let added =
+                if count == 0 { "none is added yet".to_string() } else { format!("0 to {} are added", count - 1) };
+            Err(HprError::invalid(format!(
+                "parachute `{name}` (number {count}) is released by parachute {releaser}, but that must be one added already ({added}) or the next one to be added ({})",
+                count + 1
+            )))
+        }
+        _ => Ok(()),
     }
 }
 

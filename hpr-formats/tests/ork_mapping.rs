@@ -70,16 +70,39 @@ fn an_air_start_is_a_motor_lit_after_its_delay() {
 }
 
 #[test]
-fn tube_fins_are_refused_by_name() {
-    let tube_fins = r#"<tubefinset><name>Rings</name><instancecount>6</instancecount><axialoffset method="bottom">0.0</axialoffset>
-<material type="bulk" density="680.0">Card</material><length>0.08</length><radius>0.01</radius><thickness>0.0005</thickness></tubefinset>"#;
-    let HprError::Unsupported(message) = fly(&design(tube_fins, AT_LAUNCH, ""), false).unwrap_err() else { panic!() };
-    assert!(
-        message.ends_with(
-            "tubefinset `Rings` (line 13): hpr cannot fly tube fins yet (their lift and drag are not modelled)"
-        ),
-        "{message}"
-    );
+fn tube_fins_fly_with_their_lift_drag_and_mass() {
+    let tube_fins = |radius: &str| {
+        format!(
+            r#"<tubefinset><name>Rings</name><instancecount>6</instancecount><axialoffset method="bottom">0.0</axialoffset>
+<material type="bulk" density="680.0">Card</material><length>0.08</length><radius>{radius}</radius><thickness>0.0005</thickness></tubefinset>"#
+        )
+    };
+    let rocket = fly(&design(&tube_fins("0.01"), AT_LAUNCH, ""), false).unwrap().rocket;
+    let tubes = rocket
+        .components()
+        .iter()
+        .find_map(|c| match &c.kind {
+            hpr_engine::rocket::ComponentKind::TubeFinSet(t) => Some(t.clone()),
+            _ => None,
+        })
+        .unwrap();
+    assert_eq!((tubes.count, tubes.length_m, tubes.outer_radius_m, tubes.wall_m), (6, 0.08, 0.01, 0.0005));
+    // Six tubes of π(0.01² − 0.0095²)·0.08 m³ at 680 kg/m³.
+    let bare = fly(&design("", AT_LAUNCH, ""), false).unwrap().rocket;
+    let tube_kg = 6.0 * std::f64::consts::PI * (0.01f64.powi(2) - 0.0095f64.powi(2)) * 0.08 * 680.0;
+    let added = rocket.mass_properties(0.0).unwrap().mass_kg - bare.mass_properties(0.0).unwrap().mass_kg;
+    assert!((added - tube_kg).abs() < 1e-9, "{added} vs {tube_kg}");
+    // They add drag, and lift aft of the centre of mass: the margin grows.
+    assert!(rocket.cd0(0.3, false).unwrap() > bare.cd0(0.3, false).unwrap());
+    let margin = |r: &hpr_engine::rocket::Rocket| r.static_margin_cal(0.0, 0.3).unwrap();
+    assert!(margin(&rocket) > margin(&bare) + 0.3, "{} vs {}", margin(&rocket), margin(&bare));
+    // An automatic radius is the one at which six tubes touch: the body's own (0.03 m).
+    let auto = fly(&design(&tube_fins("auto"), AT_LAUNCH, ""), false).unwrap().rocket;
+    let radius = auto.components().iter().find_map(|c| match &c.kind {
+        hpr_engine::rocket::ComponentKind::TubeFinSet(t) => Some(t.outer_radius_m),
+        _ => None,
+    });
+    assert!((radius.unwrap() - 0.03).abs() < 1e-12, "{radius:?}");
 }
 
 /// Two boosters on the tube's surface, `gap` m beyond it, each a 0.3 m tube of 15 mm radius;

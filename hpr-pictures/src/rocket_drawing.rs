@@ -160,6 +160,7 @@ fn half_height_m(rocket: &Rocket) -> Result<f64> {
         let top = match &component.kind {
             ComponentKind::FinSet(fins) => rocket.body_radius_at_m(x_fore) + FinGeometry::new(&fins.planform)?.span_m,
             ComponentKind::LaunchLug(lug) => rocket.body_radius_at_m(x_fore) + 2.0 * lug.outer_radius_m,
+            ComponentKind::TubeFinSet(tubes) => rocket.body_radius_at_m(x_fore) + 2.0 * tubes.outer_radius_m,
             ComponentKind::RailButton(button) => rocket.body_radius_at_m(x_fore) + button.height_m,
             _ => 0.0,
         };
@@ -235,6 +236,14 @@ fn draw_attached(
         ComponentKind::LaunchLug(lug) => {
             let (a, b) = (drawing.to_px(x_fore, body_r), drawing.to_px(x_aft, body_r + 2.0 * lug.outer_radius_m));
             outside.push_str(&rectangle("launch-lug", a, b, OUTSIDE_STYLE));
+        }
+        ComponentKind::TubeFinSet(tubes) => {
+            // A tube above the body and one below it, as the side view shows them.
+            let d = 2.0 * tubes.outer_radius_m;
+            for (near, far) in [(body_r, body_r + d), (-body_r, -body_r - d)] {
+                let (a, b) = (drawing.to_px(x_fore, near), drawing.to_px(x_aft, far));
+                outside.push_str(&rectangle("tube-fins", a, b, OUTSIDE_STYLE));
+            }
         }
         ComponentKind::RailButton(button) => {
             let (a, b) = (drawing.to_px(x_fore, body_r), drawing.to_px(x_aft, body_r + button.height_m));

@@ -16,6 +16,7 @@ pub mod fin_geometry;
 pub mod fins;
 pub mod measured_nose_wave;
 pub mod nose_pressure;
+pub mod tube_fins;
 
 /// The Mach number up to which hpr's own aerodynamics have been checked (subsonic Barrowman
 /// and the subsonic drag build-up); past it a flight raises `beyond_validated_range`.

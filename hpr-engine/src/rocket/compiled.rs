@@ -14,6 +14,7 @@ use crate::aero::drag::{BodyDrag, BodyPressure, DragBuildUp, FinDrag, Protrusion
 use crate::aero::fin_geometry::FinGeometry;
 use crate::aero::fins::FinSetAero;
 use crate::aero::nose_pressure::NosePressure;
+use crate::aero::tube_fins::TubeFinAero;
 use crate::airframe::RailGuides;
 use crate::mass::MassElement;
 use crate::motor::Motor;
@@ -54,6 +55,7 @@ pub(crate) struct Compiled {
     /// (see [`super::stages::Beside`]).
     pub side_bodies: Vec<CompiledBody>,
     pub fins: Vec<FinSetAero>,
+    pub tube_fins: Vec<TubeFinAero>,
     /// The structure without motors, after every override.
     pub structure: MassElement,
     pub motors: Vec<CompiledMotor>,
@@ -102,6 +104,7 @@ impl Compiled {
             })
             .collect();
         let fins = fin_sets(design, &layout)?;
+        let tube_fins = tube_fin_sets(design, &layout)?;
         let structure = structure_mass(design, &layout, &fins)?;
         let motors = place_motors(design, &layout)?;
         let mut drag = drag_build_up(design, &layout, &bodies, &fins, &motors, reference_area_m2);
@@ -116,6 +119,7 @@ impl Compiled {
             bodies,
             side_bodies,
             fins,
+            tube_fins,
             structure,
             motors,
             drag,
@@ -169,6 +173,33 @@ fn fin_sets(design: &Design, layout: &Layout) -> Result<Vec<FinSetAero>> {
             f.cant_rad,
             f.lift_slope_2d_per_rad.unwrap_or(2.0 * PI),
         ));
+    }
+    Ok(out)
+}
+
+fn tube_fin_sets(design: &Design, layout: &Layout) -> Result<Vec<TubeFinAero>> {
+    let mut out = Vec::new();
+    for (i, c) in design.components.iter().enumerate() {
+        let ComponentKind::TubeFinSet(t) = &c.kind else { continue };
+        let name = label(c, i);
+        if t.count == 0 {
+            return Err(HprError::invalid(format!("the {name} needs at least one tube, got 0")));
+        }
+        hpr_api::require_positive(&format!("the {name}'s length"), t.length_m, "m")?;
+        hpr_api::require_positive(&format!("the {name}'s radius"), t.outer_radius_m, "m")?;
+        if !(t.wall_m > 0.0 && t.wall_m < t.outer_radius_m) {
+            return Err(HprError::invalid(format!(
+                "the {name}'s wall must be above zero and thinner than its radius of {} m, got {} m",
+                t.outer_radius_m, t.wall_m
+            )));
+        }
+        let copies = layout.beside[i].map_or(1, |b| b.count.max(1));
+        out.push(TubeFinAero {
+            count: t.count * copies,
+            outer_radius_m: t.outer_radius_m,
+            length_m: t.length_m,
+            x_fore_m: layout.extents_m[i].0,
+        });
     }
     Ok(out)
 }
@@ -324,6 +355,21 @@ fn drag_build_up(
                     leading_edge_sweep_rad: g.leading_edge_sweep_rad,
                     frontal_area_m2: n * f.thickness_m * g.span_m,
                     cross_section: f.cross_section,
+                    cd_override: override_cd,
+                });
+            }
+            ComponentKind::TubeFinSet(t) => {
+                // Each tube's wall: friction inside and out, its edges as a square fin's.
+                let copies = layout.beside[i].map_or(1.0, |b| f64::from(b.count));
+                let n = copies * f64::from(t.count);
+                let (outer, inner) = (t.outer_radius_m, t.outer_radius_m - t.wall_m);
+                out.fins.push(FinDrag {
+                    wetted_area_m2: n * 2.0 * PI * (outer + inner) * t.length_m,
+                    roughness_m: t.roughness_m,
+                    thickness_over_chord: t.wall_m / t.length_m,
+                    leading_edge_sweep_rad: 0.0,
+                    frontal_area_m2: n * PI * (outer * outer - inner * inner),
+                    cross_section: super::component::CrossSection::Square,
                     cd_override: override_cd,
                 });
             }

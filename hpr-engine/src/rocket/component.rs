@@ -19,7 +19,7 @@
 //! | body tube | [`BodyTube`] |
 //! | transition (its shoulders) | [`Transition`] (shoulders as [`InnerTube`]s attached to it or its neighbour) |
 //! | trapezoidal, elliptical, free-form fin set | [`FinSet`] with [`Planform::Trapezoidal`] (OpenRocket's height is the span), [`Planform::Elliptical`], [`Planform::FreeForm`] (its points, root on `y = 0`) |
-//! | tube fin set | not modelled: refuse it |
+//! | tube fin set | [`TubeFinSet`] (its automatic radius worked out by the reader) |
 //! | inner tube, coupler, motor mount with cluster | [`InnerTube`] with a [`MotorMount`] (`cluster_count` and one `cluster_radius_m` standing for the layout) |
 //! | centering ring, bulkhead, engine block | [`Ring`] (a bulkhead has inner radius 0) |
 //! | launch lug, rail button | [`LaunchLug`], [`RailButton`] |
@@ -316,6 +316,27 @@ pub struct FinSet {
     pub lift_slope_2d_per_rad: Option<f64>,
 }
 
+/// A set of tube fins: short open tubes spaced evenly round a body tube, touching it, their
+/// axes along the rocket's (the model: `crate::aero::tube_fins`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TubeFinSet {
+    /// How many tubes.
+    pub count: u32,
+    /// Each tube's length, m.
+    pub length_m: f64,
+    /// Each tube's outer radius, m.
+    pub outer_radius_m: f64,
+    /// Each tube's wall, m.
+    pub wall_m: f64,
+    /// What the tubes are made of.
+    pub material: PartMaterial,
+    /// Surface roughness, m.
+    pub roughness_m: f64,
+    /// Where the tubes' leading edge sits along the parent.
+    pub placement: Placement,
+}
+
 /// Clustered motors held by an inner tube.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -448,6 +469,8 @@ pub enum ComponentKind {
     Transition(Transition),
     /// A fin set (attached, outside).
     FinSet(FinSet),
+    /// A tube fin set (attached, outside).
+    TubeFinSet(TubeFinSet),
     /// An inner tube or motor tube (attached, inside).
     InnerTube(InnerTube),
     /// A centering ring, bulkhead or engine block (attached, inside).
@@ -473,6 +496,7 @@ impl ComponentKind {
             Self::BodyTube(_) => "tube",
             Self::Transition(_) => "transition",
             Self::FinSet(_) => "fin set",
+            Self::TubeFinSet(_) => "tube fin set",
             Self::InnerTube(_) => "inner tube",
             Self::Ring(_) => "ring",
             Self::LaunchLug(_) => "launch lug",

@@ -39,6 +39,7 @@ pub(crate) fn label(component: &Component, index: usize) -> String {
 fn attached_length(kind: &ComponentKind, geometry: Option<&FinGeometry>) -> f64 {
     match kind {
         ComponentKind::FinSet(_) => geometry.map_or(0.0, |g| g.root_chord_m),
+        ComponentKind::TubeFinSet(t) => t.length_m,
         ComponentKind::InnerTube(t) => t.length_m,
         ComponentKind::Ring(r) => r.length_m,
         ComponentKind::LaunchLug(l) => l.length_m,
@@ -207,6 +208,7 @@ impl Layout {
                 let (p_fore, p_aft) = extents[parent];
                 let placement = match &c.kind {
                     ComponentKind::FinSet(f) => f.placement,
+                    ComponentKind::TubeFinSet(t) => t.placement,
                     ComponentKind::InnerTube(t) => t.placement,
                     ComponentKind::Ring(r) => r.placement,
                     ComponentKind::LaunchLug(l) => l.placement,

@@ -46,7 +46,7 @@ pub use builder::{
 };
 pub use component::{
     BodyTube, Component, ComponentKind, CrossSection, FinSet, InnerTube, LaunchLug, MassKind, MassPart, MotorMount,
-    Nose, Overrides, PartMaterial, Placement, Planform, Position, RailButton, Ring, Shoulder, Transition,
+    Nose, Overrides, PartMaterial, Placement, Planform, Position, RailButton, Ring, Shoulder, Transition, TubeFinSet,
     REGULAR_PAINT_ROUGHNESS_M,
 };
 pub use design::{Design, MountedMotor, RocketOverrides};
@@ -316,6 +316,12 @@ impl Rocket {
             surfaces.push(LiftingSurface {
                 cn_alpha_per_rad: fins.cn_alpha_per_rad(mach, alpha_rad, c.reference_area_m2),
                 cp_m: fins.cp_m(mach),
+            });
+        }
+        for tubes in &c.tube_fins {
+            surfaces.push(LiftingSurface {
+                cn_alpha_per_rad: tubes.cn_alpha_per_rad(mach, c.reference_area_m2),
+                cp_m: tubes.cp_m(),
             });
         }
         if self.design.body_lift && alpha_rad.abs() > 1e-9 {

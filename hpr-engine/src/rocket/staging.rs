@@ -215,6 +215,7 @@ fn separation_times_s(design: &Design, ignitions_s: &[f64]) -> Result<Vec<f64>> 
 fn placement_mut(kind: &mut ComponentKind) -> Option<&mut Placement> {
     match kind {
         ComponentKind::FinSet(f) => Some(&mut f.placement),
+        ComponentKind::TubeFinSet(t) => Some(&mut t.placement),
         ComponentKind::InnerTube(t) => Some(&mut t.placement),
         ComponentKind::Ring(r) => Some(&mut r.placement),
         ComponentKind::LaunchLug(l) => Some(&mut l.placement),

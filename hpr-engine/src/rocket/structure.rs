@@ -88,6 +88,26 @@ fn own_mass(design: &Design, layout: &Layout, fins: &[FinSetAero], i: usize) -> 
             let density = f.material.density_kg_m3 * f.cross_section.volume_factor();
             fin_set_element(&aero.geometry, f.count, f.thickness_m, density, aero.body_radius_m, top)
         }
+        ComponentKind::TubeFinSet(t) => {
+            check_density(t.material.density_kg_m3)?;
+            hpr_api::require_positive(&format!("the {name}'s length"), t.length_m, "m")?;
+            check_annulus(&name, t.outer_radius_m, t.outer_radius_m - t.wall_m, f64::INFINITY)?;
+            let one = MassElement::annular_cylinder(
+                top,
+                t.length_m,
+                t.outer_radius_m,
+                t.outer_radius_m - t.wall_m,
+                t.material.density_kg_m3,
+            );
+            let n = f64::from(t.count);
+            let all = MassElement {
+                mass_kg: n * one.mass_kg,
+                cg_m: one.cg_m,
+                inertia_axial_kg_m2: n * one.inertia_axial_kg_m2,
+                inertia_transverse_kg_m2: n * one.inertia_transverse_kg_m2,
+            };
+            off_axis(all, layout.body_radius_m[i] + t.outer_radius_m)
+        }
         ComponentKind::InnerTube(t) => {
             check_density(t.material.density_kg_m3)?;
             hpr_api::require_positive(&format!("the {name}'s length"), t.length_m, "m")?;

@@ -5,7 +5,7 @@ use hpr_engine::rocket::{self as r, ComponentKind as RKind, MassKind, MassPart, 
 
 use super::placement::at;
 use super::{material, roughness, where_, Builder, Frame, Placed};
-use crate::ork::document::{FinSet, OrkComponent, Planform};
+use crate::ork::document::{AutoLength, FinSet, OrkComponent, Planform};
 use crate::ork::odd_geometry;
 
 impl<'a> Builder<'a> {
@@ -126,5 +126,36 @@ impl<'a> Builder<'a> {
                 r::Overrides::default(),
             );
         }
+    }
+
+    /// A tube fin set: its tubes round the body part it is on, an "auto" radius the one
+    /// OpenRocket gives (the body's, or for three tubes or more the one at which neighbours
+    /// touch: r = R sin(π/N) / (1 − sin(π/N))).
+    pub(super) fn attach_tube_fins(
+        &mut self,
+        part: Placed<'a>,
+        (count, length_m, radius, thickness_m): (u32, f64, &AutoLength, f64),
+    ) {
+        let Placed { component, frame, front, overrides } = part;
+        let body_radius_m = frame.radius_m;
+        let outer_radius_m = match radius {
+            AutoLength::Value { length_m } => *length_m,
+            AutoLength::Auto { cached_m: Some(cached) } => *cached,
+            AutoLength::Auto { cached_m: None } if count > 2 => {
+                let s = (std::f64::consts::PI / f64::from(count)).sin();
+                body_radius_m * s / (1.0 - s)
+            }
+            AutoLength::Auto { cached_m: None } => body_radius_m,
+        };
+        let tubes = r::TubeFinSet {
+            count,
+            length_m,
+            outer_radius_m,
+            wall_m: thickness_m.min(outer_radius_m * (1.0 - 1e-9)).max(1e-6),
+            material: material(component),
+            roughness_m: roughness(component),
+            placement: at(front),
+        };
+        self.push(&component.name, RKind::TubeFinSet(tubes), Some(frame.body_index), overrides);
     }
 }

@@ -7,7 +7,7 @@
 //! buttons, fin tabs and fillets) are computed here the way its documentation states them (§7.3);
 //! every other part's mass is computed by the rocket from its shape and the stored density.
 //! What is not flown, or flown differently, goes into the rocket's notes; what cannot be flown
-//! at all (pods, tube fins, an air start, a separation under power) is an
+//! at all (a separation at an altitude or apogee, a part hpr has no model of) is an
 //! [`HprError::Unsupported`] that names the part, its line and why.
 //!
 //! One file a concern: [`stack`] (the body parts nose to tail, their shoulders and the stages'
@@ -211,11 +211,8 @@ impl<'a> Builder<'a> {
         let host = Host { front_m: host_front_m, length_m: host_length_m, inner_radius_m: host_inner_radius_m };
         match &component.dimensions {
             Dimensions::Fins(fins) => self.attach_fins(part, fins),
-            Dimensions::TubeFins { .. } => {
-                return Err(HprError::Unsupported(format!(
-                    "{}: hpr cannot fly tube fins yet (their lift and drag are not modelled)",
-                    where_(component)
-                )))
+            Dimensions::TubeFins { count, length_m, radius, thickness_m, .. } => {
+                self.attach_tube_fins(part, (*count, *length_m, radius, *thickness_m))
             }
             Dimensions::InnerTube { length_m, outer_radius_m, thickness_m, cluster } => {
                 own_inner_radius = self.attach_inner_tube(part, (length_m, outer_radius_m, thickness_m, cluster));

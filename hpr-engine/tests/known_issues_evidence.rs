@@ -73,6 +73,22 @@ fn flown_rows() -> Vec<Row> {
         .collect()
 }
 
+/// The (file, simulation) of every staged flight, from the report's "Staged flights, body by
+/// body" table: their C_D at top speed is the whole design's against the body OpenRocket flew
+/// then, so the drag figures leave them out.
+fn staged_simulations() -> Vec<(String, String)> {
+    let report = std::fs::read_to_string(report_path()).unwrap();
+    report
+        .lines()
+        .skip_while(|line| !line.starts_with("## Staged flights"))
+        .take_while(|line| !line.starts_with("## ") || line.starts_with("## Staged flights"))
+        .filter(|line| line.starts_with("| "))
+        .map(|line| line.trim().trim_matches('|').split(" | ").map(str::trim).collect::<Vec<_>>())
+        .filter(|cells| cells.len() == 8 && cells[0] != "file" && !cells[0].starts_with("---"))
+        .map(|cells| (cells[0].to_string(), cells[1].to_string()))
+        .collect()
+}
+
 fn median(values: &[f64]) -> f64 {
     let mut v = values.to_vec();
     v.sort_by(f64::total_cmp);
@@ -225,10 +241,13 @@ fn issue_3_supersonic_drag_is_the_reports() {
 
 #[test]
 fn issue_4_drag_under_power_is_the_reports() {
+    let staged = staged_simulations();
     let rows: Vec<Row> = flown_rows()
         .into_iter()
         .filter(|r| r.max_speed_m_s.is_some_and(|s| s.hpr < 270.0) && cd_difference(r).is_some())
+        .filter(|r| !staged.iter().any(|(file, simulation)| *file == r.file && *simulation == r.simulation))
         .collect();
+    assert!(!staged.is_empty(), "the report lists its staged flights");
     let cd: Vec<f64> = rows.iter().filter_map(cd_difference).collect();
     let apogee: Vec<f64> = rows.iter().filter_map(apogee_difference).collect();
     let (p10, p90) = deciles(&cd);

@@ -416,6 +416,32 @@ impl PyRocket {
         self.inner.add_stage(name).py()
     }
 
+    /// Starts a stage flown beside the stage before it: ``count`` boosters (or pods) round the
+    /// axis, each copy's axis ``radial_m`` off the rocket's and the first at ``angle_deg``,
+    /// from ``forward_end_m`` aft of the nose tip. The parts, motors and parachutes added next
+    /// are each copy's (a tube or a nose first). It separates at its own motors' burnout until
+    /// ``separate`` says otherwise (``at="never"`` for pods that stay on); its copies drop as
+    /// one body. Returns the stage's number.
+    ///
+    /// Args:
+    ///     name: the stage's name, its body's name in ``flight.bodies``.
+    ///     count: how many copies, 1 or more.
+    ///     radial_m: each copy's axis from the rocket's, m.
+    ///     forward_end_m: the copies' forward end aft of the nose tip, m.
+    ///     angle_deg: the first copy's angle round the axis, degrees (0 by default).
+    #[pyo3(signature = (name, *, count, radial_m, forward_end_m, angle_deg=0.0))]
+    fn add_beside_stage(
+        &mut self,
+        name: &str,
+        count: u32,
+        radial_m: f64,
+        forward_end_m: f64,
+        angle_deg: f64,
+    ) -> PyResult<usize> {
+        let beside = hpr_engine::rocket::Beside { count, radial_m, angle_rad: angle_deg.to_radians(), forward_end_m };
+        self.inner.add_beside_stage(name, beside).py()
+    }
+
     /// Sets when a stage lets go of the stack above it.
     ///
     /// Args:
@@ -431,7 +457,9 @@ impl PyRocket {
     }
 
     /// The stages, top first: each a dictionary of its ``name``, ``first_component`` and
-    /// ``separation`` (``event`` and ``delay_s``); empty for a rocket of one stage.
+    /// ``separation`` (``event`` and ``delay_s``), and for a stage beside the stack its
+    /// ``beside`` (``count``, ``radial_m``, ``angle_rad``, ``forward_end_m``); empty for a rocket
+    /// of one stage.
     #[getter]
     fn stages(&self, py: Python<'_>) -> PyResult<PyObject> {
         crate::json_value::serialized_to_python(py, &self.inner.stages())

@@ -68,8 +68,27 @@ def test_unflyable_plans_name_the_stage():
         rocket.separate("sustainer", at="burnout")
     with pytest.raises(hpr.HprError, match="no stage named `second`"):
         rocket.separate("second", at="burnout")
+    # A booster let go while its motor burns flies on pushed by it.
     rocket.separate("booster", at="launch", delay_s=1.0)
-    with pytest.raises(hpr.HprError, match="in stage `booster` burns from 0.000 s to 3.500 s, but the stage drops away at 1.000 s"):
-        fly(rocket)
+    assert fly(rocket).bodies[1]["separation_time_s"] == pytest.approx(1.0)
     with pytest.raises(hpr.HprError, match="a motor's ignition must be one of launch, burnout_below, ejection_below"):
         rocket.set_motor(hpr.Motor.from_catalog("H54"), ignition="apogee")
+
+
+def test_boosters_beside_the_stack_burn_with_it_and_drop_as_one_body():
+    rocket = booster_rocket()
+    rocket.separate("booster", at="never")
+    rocket.add_beside_stage("strap-ons", count=2, radial_m=0.05, forward_end_m=1.2)
+    rocket.add_tube(0.4, 0.001, "kraft_phenolic", diameter_m=0.038)
+    rocket.add_motor_tube(0.2, 0.029, 0.001, "kraft_phenolic", overhang_m=0.005)
+    rocket.set_motor(hpr.Motor.from_catalog("H54"))
+    beside = rocket.stages[2]["beside"]
+    assert (beside["count"], beside["radial_m"], beside["forward_end_m"]) == (2, 0.05, 1.2)
+    flight = fly(rocket)
+    names = [body["name"] for body in flight.bodies]
+    assert names == ["sustainer", "strap-ons"]
+    strap_ons = flight.bodies[1]
+    assert strap_ons["separation_time_s"] == pytest.approx(3.5, abs=0.05)
+    assert strap_ons["landing"]["body"] == "strap-ons"
+    with pytest.raises(hpr.HprError, match="expected at least one copy"):
+        rocket.add_beside_stage("none", count=0, radial_m=0.05, forward_end_m=0.8)

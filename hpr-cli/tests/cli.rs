@@ -190,3 +190,27 @@ fn a_wind_speed_flag_replaces_a_weather_files_wind_and_keeps_its_air() {
     assert!(calm.contains("; wind 0 m/s from 270°;"), "{calm}");
     assert!(calm.contains("air profile (era5_like_netcdf4.nc at 2020-02-22T06:00Z"), "{calm}");
 }
+
+#[test]
+fn sim_flies_a_wyoming_sounding_picked_by_its_time_and_a_csv_profile() {
+    let folder = concat!(env!("CARGO_MANIFEST_DIR"), "/../hpr-formats/tests/fixtures/weather/");
+    let page = format!("{folder}wyoming_two_soundings.html");
+    let output = hpr(&["sim", "--weather", &page, "--time", "2020-02-22T12:00Z", "--elevation", "400"]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let text = String::from_utf8(output.stdout).unwrap();
+    assert!(
+        text.contains("air profile (wyoming_two_soundings.html: 99999 HPR Testfield Observations at 12Z 22 Feb 2020 (2020-02-22T12:00Z): 7 levels from 1190 m to 5625 m, ussa1976 beyond)"),
+        "{text}"
+    );
+    let csv = format!("{folder}profile.csv");
+    let output = hpr(&["sim", "--weather", &csv, "--elevation", "400"]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(String::from_utf8(output.stdout)
+        .unwrap()
+        .contains("air profile (profile.csv: 5 levels from 1190 m to 5620 m"));
+    let output = hpr(&["sim", "--weather", &page, "--elevation", "400"]);
+    assert_eq!(
+        String::from_utf8_lossy(&output.stderr),
+        "error: wyoming_two_soundings.html: the page holds 2 soundings (2020-02-22T00:00Z, 2020-02-22T12:00Z): give the launch time of one\n"
+    );
+}

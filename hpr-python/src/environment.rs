@@ -7,6 +7,7 @@ use hpr_engine::environment::Environment;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
+use crate::atmosphere::PyAtmosphere;
 use crate::callables::{Failure, PyWind};
 use crate::errors::{hpr_error, IntoPyResult};
 use crate::pickling::reduce_to;
@@ -35,13 +36,17 @@ use crate::pickling::reduce_to;
 ///     wind_parameters: the built-in wind's parameters, a dictionary.
 ///     weather: a weather file to fly the day's air and wind from (a path): an ERA5 or GFS
 ///         netCDF file on pressure levels, netCDF-3 or netCDF-4, read at the site (bilinear
-///         between the grid points around it) and ``time``. Its wind replaces the calm default;
+///         between the grid points around it) and ``time``; a University of Wyoming sounding
+///         list (``time`` picks one of a page of several); or a CSV or JSON profile, its units
+///         in its column names (the book's Weather chapter). Its wind replaces the calm default;
 ///         a wind given as well (``wind_speed_m_s``, ``wind=``, ``wind_model=``) replaces it.
 ///     time: the launch time in the weather file, ISO 8601 in UTC (``"2020-02-22T13:00Z"``);
 ///         between two of the file's times the air is interpolated linearly.
 ///     ensemble_member: the member of a weather file that holds several (0, 1, ...). Left
 ///         out for such a file, the environment holds every member: a ``MonteCarlo`` run
 ///         draws one per flight (its column ``ensemble_member``), and a ``Flight`` refuses it.
+///     atmosphere: an ``hpr.Atmosphere`` to fly the air and wind of, instead of a weather
+///         file; a wind given as well replaces its wind.
 ///
 /// Raises:
 ///     HprError: a value out of range, an unknown gravity model, a wind function that can't
@@ -83,10 +88,21 @@ impl PyEnvironment {
     }
 }
 
+/// The air as a dictionary of its five quantities, by their names with units.
+pub fn air_dict<'py>(py: Python<'py>, air: &hpr_api::AirState) -> PyResult<Bound<'py, PyDict>> {
+    let dict = PyDict::new(py);
+    dict.set_item("temperature_k", air.temperature_k)?;
+    dict.set_item("pressure_pa", air.pressure_pa)?;
+    dict.set_item("density_kg_m3", air.density_kg_m3)?;
+    dict.set_item("speed_of_sound_m_s", air.speed_of_sound_m_s)?;
+    dict.set_item("viscosity_pa_s", air.viscosity_pa_s)?;
+    Ok(dict)
+}
+
 #[pymethods]
 impl PyEnvironment {
     #[new]
-    #[pyo3(signature = (latitude_deg, longitude_deg, elevation_m, wind_speed_m_s=None, wind_from_deg=None, gravity="ellipsoidal", wind=None, *, wind_model=None, wind_parameters=None, weather=None, time=None, ensemble_member=None))]
+    #[pyo3(signature = (latitude_deg, longitude_deg, elevation_m, wind_speed_m_s=None, wind_from_deg=None, gravity="ellipsoidal", wind=None, *, wind_model=None, wind_parameters=None, weather=None, time=None, ensemble_member=None, atmosphere=None))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         latitude_deg: f64,
@@ -101,14 +117,24 @@ impl PyEnvironment {
         weather: Option<std::path::PathBuf>,
         time: Option<&str>,
         ensemble_member: Option<usize>,
+        atmosphere: Option<PyRef<'_, PyAtmosphere>>,
     ) -> PyResult<Self> {
         let mut inner = Environment::new(latitude_deg, longitude_deg, elevation_m).py()?.with_gravity(gravity).py()?;
+        let from_weather = weather.is_some();
         match weather {
             Some(path) => inner = hpr_formats::weather::with_weather(inner, &path, time, ensemble_member).py()?,
             None if time.is_some() || ensemble_member.is_some() => {
                 return Err(hpr_error("time and ensemble_member pick from a weather file, and no weather= was given"));
             }
             None => {}
+        }
+        if let Some(atmosphere) = atmosphere {
+            if from_weather {
+                return Err(hpr_error(
+                    "give the air once: a weather file (weather=) or an Atmosphere (atmosphere=), not both",
+                ));
+            }
+            inner = inner.with_profile(atmosphere.profile().clone());
         }
         if let Some(name) = wind_model {
             if wind.is_some() || wind_speed_m_s.is_some() || wind_from_deg.is_some() {
@@ -204,13 +230,7 @@ impl PyEnvironment {
     fn air<'py>(&self, py: Python<'py>, height_m: f64) -> PyResult<Bound<'py, PyDict>> {
         hpr_api::require_finite("the height height_m", height_m, "m").py()?;
         let air = self.inner.atmosphere().air(&AtmosphereContext { height_m }).py()?;
-        let dict = PyDict::new(py);
-        dict.set_item("temperature_k", air.temperature_k)?;
-        dict.set_item("pressure_pa", air.pressure_pa)?;
-        dict.set_item("density_kg_m3", air.density_kg_m3)?;
-        dict.set_item("speed_of_sound_m_s", air.speed_of_sound_m_s)?;
-        dict.set_item("viscosity_pa_s", air.viscosity_pa_s)?;
-        Ok(dict)
+        air_dict(py, &air)
     }
 
     /// Pickles (and `copy.deepcopy`) through the environment's JSON, every model with its

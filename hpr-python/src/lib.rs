@@ -6,6 +6,7 @@
 //! later; the Python side (`python/hpr/`) re-exports this module and carries its type stubs.
 
 mod arrays;
+mod atmosphere;
 mod callables;
 mod drag_table;
 mod environment;
@@ -36,6 +37,7 @@ fn _hpr(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(flight_log::fit_drag, m)?)?;
     m.add_class::<drag_table::PyDragTable>()?;
     m.add_class::<motor::PyMotor>()?;
+    m.add_class::<atmosphere::PyAtmosphere>()?;
     m.add_class::<environment::PyEnvironment>()?;
     m.add_class::<rocket::PyRocket>()?;
     m.add_class::<flight::PyFlight>()?;

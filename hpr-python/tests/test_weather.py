@@ -1,7 +1,11 @@
-"""The day's air from a weather file: hpr.Environment(..., weather=, time=, ensemble_member=)."""
+"""The day's air from a weather file: hpr.Environment(..., weather=, time=, ensemble_member=),
+and hpr.Atmosphere from a file or from arrays."""
 
+import math
 import pathlib
+import pickle
 
+import numpy
 import pytest
 
 import hpr
@@ -103,3 +107,56 @@ def test_a_flight_needs_its_member_of_an_ensemble():
     chosen = ensemble_site(ensemble_member=1)
     assert "ensemble member 1" in chosen.atmosphere
     assert hpr.Flight(first_rocket(), chosen, 1.8).apogee_m > 500.0
+
+
+FIXTURES = REPOSITORY / "hpr-formats" / "tests" / "fixtures" / "weather"
+
+
+def test_an_atmosphere_from_a_sounding_or_a_profile_file_flies_in_an_environment():
+    noon = hpr.Atmosphere.from_file(FIXTURES / "wyoming_two_soundings.html", time="2020-02-22T12:00Z")
+    assert noon.description.startswith("wyoming_two_soundings.html: 99999 HPR Testfield Observations at 12Z")
+    assert len(noon.levels) == 7
+    # The fixture's 880 hPa level at noon: 14.4 °C, 6 knots from 200°.
+    first = noon.levels[0]
+    assert first["pressure_pa"] == 88_000.0
+    assert first["temperature_k"] == pytest.approx(14.4 + 273.15, abs=1e-9)
+    east, north = noon.wind(first["height_m"])
+    assert (east, north) == pytest.approx((first["wind_east_m_s"], first["wind_north_m_s"]), abs=1e-12)
+    assert math.hypot(east, north) == pytest.approx(6 * 1852 / 3600, rel=1e-12)
+    assert noon.air(first["height_m"])["pressure_pa"] == pytest.approx(88_000.0, rel=1e-12)
+    site = hpr.Environment(47.5, 9.0, 400.0, atmosphere=noon)
+    assert site.atmosphere.startswith("profile (wyoming_two_soundings.html")
+    assert hpr.Flight(first_rocket(), site, 1.8).apogee_m > 500.0
+    csv = hpr.Atmosphere.from_file(FIXTURES / "profile.csv")
+    assert csv.levels == hpr.Atmosphere.from_file(FIXTURES / "profile.json").levels
+    with pytest.raises(hpr.HprError, match="give the site, latitude_deg and longitude_deg"):
+        hpr.Atmosphere.from_file(ENSEMBLE, time="2020-02-22T06:00Z")
+    with pytest.raises(hpr.HprError, match="give the air once"):
+        hpr.Environment(47.5, 9.0, 400.0, atmosphere=csv, weather=FIXTURES / "profile.csv")
+    assert pickle.loads(pickle.dumps(csv)).levels == csv.levels
+
+
+def test_an_atmosphere_from_arrays_takes_the_csv_columns_names_and_units():
+    arrays = hpr.Atmosphere.from_arrays(
+        source="my balloon",
+        height_m=[500.0, 1500.0, 3000.0],
+        pressure_hpa=[955.0, 845.0, 700.0],
+        temperature_c=[15.0, 8.0, -2.0],
+        wind_speed_m_s=numpy.array([2.0, 5.0, 9.0]),
+        wind_from_deg=[270.0, 270.0, 250.0],
+    )
+    assert arrays.description == "my balloon: 3 levels from 500 m to 3000 m, ussa1976 beyond"
+    # A wind from the west blows toward the east.
+    assert arrays.wind(500.0) == pytest.approx((2.0, 0.0), abs=1e-12)
+    assert arrays.air(1500.0)["temperature_k"] == pytest.approx(281.15, abs=1e-12)
+    heights_only = hpr.Atmosphere.from_arrays(
+        height_m=[500.0, 1500.0], temperature_k=[288.0, 281.0], wind_east_m_s=[0.0, 1.0], wind_north_m_s=[0.0, 0.0]
+    )
+    # Without pressures the lowest is the 1976 standard's at its height (95.46 kPa at 500 m).
+    assert heights_only.levels[0]["pressure_pa"] == pytest.approx(hpr.Environment(0.0, 0.0, 0.0).air(500.0)["pressure_pa"], rel=1e-12)
+    with pytest.raises(hpr.HprError, match=r"every column needs a value a level: `height_m` has 2, `temperature_k` 3"):
+        hpr.Atmosphere.from_arrays(height_m=[1.0, 2.0], temperature_k=[280.0, 279.0, 278.0])
+    with pytest.raises(hpr.HprError, match=r"unknown column `temp_c`"):
+        hpr.Atmosphere.from_arrays(height_m=[1.0, 2.0], temp_c=[1.0, 2.0])
+    with pytest.raises(hpr.HprError, match=r"level 1: levels go from the ground up"):
+        hpr.Atmosphere.from_arrays(height_m=[100.0, 50.0], temperature_k=[280.0, 279.0], wind_east_m_s=[0, 0], wind_north_m_s=[0, 0])

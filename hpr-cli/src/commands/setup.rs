@@ -68,11 +68,13 @@ pub struct SetupArgs {
     #[arg(long, value_name = "NAME[:KEY=VALUE,...]")]
     pub atmosphere: Option<String>,
     /// A weather file to fly the day's air and wind from: an ERA5 or GFS netCDF file on
-    /// pressure levels (netCDF-3 or netCDF-4), read at the site (bilinear) and --time.
+    /// pressure levels (netCDF-3 or netCDF-4), read at the site (bilinear) and --time; a
+    /// University of Wyoming sounding list (TEXT:LIST; --time picks one of a page of several);
+    /// or a CSV or JSON profile, its units in its column names (the book's Weather chapter).
     #[arg(long, value_name = "FILE")]
     pub weather: Option<PathBuf>,
     /// The launch time in the weather file, ISO 8601 in UTC (`2020-02-22T13:00Z`); between two
-    /// of the file's times the air is interpolated linearly.
+    /// of a netCDF file's times the air is interpolated linearly.
     #[arg(long, value_name = "ISO-8601")]
     pub time: Option<String>,
     /// The ensemble member of a weather file that holds several (0, 1, ...); `hpr mc` without

@@ -5,8 +5,11 @@
 //! - [`ProfileAtmosphere`] (`profile`): the day's air at levels, from a sounding, a reanalysis or
 //!   a forecast, blended into the standard beyond them; its wind is a [`crate::wind::ProfileWind`].
 
+pub mod hypsometric;
 mod profile;
 mod ussa1976;
 
-pub use profile::{geometric_height_m, ProfileAtmosphere, ProfileConfig, ProfileLevel, BLEND_SCALE_M};
+pub use profile::{
+    geometric_height_m, geopotential_height_m, ProfileAtmosphere, ProfileConfig, ProfileLevel, BLEND_SCALE_M,
+};
 pub use ussa1976::Ussa1976;

@@ -78,8 +78,14 @@ pub fn geometric_height_m(geopotential_height_m: f64) -> f64 {
     EARTH_RADIUS_M * geopotential_height_m / (EARTH_RADIUS_M - geopotential_height_m)
 }
 
+/// The geopotential height, m, of a geometric height `height_m`: H = r₀·Z/(r₀ + Z), the U.S.
+/// Standard Atmosphere 1976's eq. 18, the inverse of [`geometric_height_m`].
+pub fn geopotential_height_m(height_m: f64) -> f64 {
+    EARTH_RADIUS_M * height_m / (EARTH_RADIUS_M + height_m)
+}
+
 /// R*/M₀ of the 1976 standard: the gas constant of dry air, J/(kg·K).
-const DRY_AIR_GAS_CONSTANT_J_KG_K: f64 = 8.31432 / 0.028_964_4;
+pub(super) const DRY_AIR_GAS_CONSTANT_J_KG_K: f64 = 8.31432 / 0.028_964_4;
 /// The ratio of water vapour's molar mass to dry air's, 18.015/28.9644.
 const VAPOUR_MOLAR_MASS_RATIO: f64 = 0.621_98;
 /// Ratio of specific heats of air.

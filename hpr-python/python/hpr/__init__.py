@@ -9,6 +9,7 @@ they return. Errors of the library are raised as ``HprError``, a kind of ``Value
 """
 
 from hpr._hpr import (
+    Atmosphere,
     DragTable,
     Environment,
     Flight,
@@ -25,6 +26,7 @@ from hpr._hpr import (
 )
 
 __all__ = [
+    "Atmosphere",
     "DragTable",
     "Environment",
     "Flight",

@@ -98,6 +98,27 @@ class Motor:
 _Array = numpy.typing.NDArray[numpy.float64]
 
 @final
+class Atmosphere:
+    @staticmethod
+    def from_file(
+        path: _Path,
+        latitude_deg: float | None = None,
+        longitude_deg: float | None = None,
+        time: str | None = None,
+        ensemble_member: int | None = None,
+    ) -> Atmosphere: ...
+    @staticmethod
+    def from_arrays(
+        source: str | None = None, **columns: Sequence[float] | numpy.typing.NDArray[numpy.float64]
+    ) -> Atmosphere: ...
+    def air(self, height_m: float) -> dict[str, float]: ...
+    def wind(self, height_m: float) -> tuple[float, float]: ...
+    @property
+    def levels(self) -> list[dict[str, float | None]]: ...
+    @property
+    def description(self) -> str: ...
+
+@final
 class Environment:
     def __new__(
         cls,
@@ -114,6 +135,7 @@ class Environment:
         weather: _Path | None = None,
         time: str | None = None,
         ensemble_member: int | None = None,
+        atmosphere: Atmosphere | None = None,
     ) -> Environment: ...
     @property
     def latitude_deg(self) -> float: ...

@@ -148,7 +148,10 @@ fn a_file_that_is_not_weather_is_refused() {
         "era5_like_classic.nc is a netCDF weather file of many times: give the launch time (ISO 8601 in UTC, such as 2020-02-22T13:00Z)"
     );
     let text = hpr_formats::weather::read_profile(fixture("make_fixtures.py"), 47.5, 9.0, None, None).unwrap_err();
-    assert_eq!(text.to_string(), "make_fixtures.py: expected a netCDF weather file (ERA5, GFS), found neither netCDF-3 nor netCDF-4 (HDF5) bytes");
+    assert_eq!(
+        text.to_string(),
+        "make_fixtures.py: expected a weather file: netCDF (ERA5, GFS), a University of Wyoming sounding list (TEXT:LIST), or a CSV or JSON profile; found text that is none of them"
+    );
 }
 
 #[test]

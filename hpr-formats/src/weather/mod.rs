@@ -150,10 +150,15 @@ fn read_members(
 /// of several).
 fn read_text_profile(bytes: &[u8], file_name: &str, path: &Path, time: Option<&str>) -> Result<ProfileAtmosphere> {
     let refuse = |message: String| HprError::Parse { file: file_name.to_string(), line: 0, message };
+    let extension = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+    if matches!(extension.as_str(), "nc" | "nc4" | "cdf") {
+        return Err(refuse(
+            "expected a netCDF weather file (ERA5, GFS), found neither netCDF-3 nor netCDF-4 (HDF5) bytes".into(),
+        ));
+    }
     let expected = "expected a weather file: netCDF (ERA5, GFS), a University of Wyoming sounding list (TEXT:LIST), or a CSV or JSON profile";
     let text = std::str::from_utf8(bytes)
         .map_err(|_| refuse(format!("{expected}; found bytes that are neither netCDF nor text")))?;
-    let extension = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
     let one_time = |kind: &str| match time {
         Some(time) => Err(refuse(format!(
             "a {kind} is the air of one time, so --time (time=) picks nothing from it; got {time}: leave it out"

@@ -295,13 +295,13 @@ fn first_difference(a: &serde_json::Value, b: &serde_json::Value, at: String) ->
     }
 }
 
-/// The motor `--motor` names: a `.eng` or `.rse` file (its first motor), else a catalogue name.
+/// The motor `--motor` names: a `.eng` or `.rse` file (its first motor), else a catalogue name
+/// (a catalogue curve's source file's name among them).
 /// A delay written on the name (`H128W-10`, `-P` for plugged) is flown; a file's motor or a
 /// name without one keeps `default_delay_s`.
 pub fn motor_from_name_or_file(text: &str, default_delay_s: Option<f64>) -> Result<Motor> {
     let path = Path::new(text);
-    let lower = text.to_ascii_lowercase();
-    if lower.ends_with(".eng") || lower.ends_with(".rse") {
+    if names_a_motor_file(text) {
         let motors = crate::motor_file::read_motor_file(path)?;
         let Some(first) = motors.into_iter().next() else {
             return Err(HprError::invalid(format!("expected a motor in {text}, found none")));
@@ -314,7 +314,30 @@ pub fn motor_from_name_or_file(text: &str, default_delay_s: Option<f64>) -> Resu
         Some(d) if d.eq_ignore_ascii_case("p") => None,
         Some(d) => d.trim_end_matches(['A', 'a']).parse::<f64>().ok().or(default_delay_s),
     };
-    // Names ThrustCurve.org writes with the delay (`168H54-10A`) resolve whole first.
-    let model = crate::catalog::find_motor(text).or_else(|_| crate::catalog::find_motor(name))?;
+    let model = catalog_entry_of(text)?.motor().clone();
     Ok(Motor::new(std::sync::Arc::new(model), delay_s)?.with_catalog_name(name))
+}
+
+/// The note [`motor_from_name_or_file`]'s motor gets when its name fits several curves of one
+/// motor ([`crate::catalog::choice_note`]): which was taken, which passed over.
+pub fn motor_name_note(text: &str) -> Option<String> {
+    if names_a_motor_file(text) {
+        return None;
+    }
+    crate::catalog::choice_note(text, catalog_entry_of(text).ok()?)
+}
+
+/// True when `--motor` names a `.eng` or `.rse` file to read: one that is there, or one that
+/// is not a catalogue curve's source file either (`AeroTech_G80_3.eng` names that curve).
+fn names_a_motor_file(text: &str) -> bool {
+    let lower = text.to_ascii_lowercase();
+    (lower.ends_with(".eng") || lower.ends_with(".rse"))
+        && (Path::new(text).exists() || crate::catalog::find_entry(text).is_err())
+}
+
+/// The catalogue's entry a `--motor` name stands for: names ThrustCurve.org writes with the
+/// delay (`168H54-10A`) resolve whole first, then without their delay.
+fn catalog_entry_of(text: &str) -> Result<&'static crate::catalog::CatalogEntry> {
+    let (name, _) = crate::catalog::names::split_delay(text);
+    crate::catalog::find_entry(text).or_else(|_| crate::catalog::find_entry(name))
 }

@@ -88,14 +88,49 @@ impl PyMotor {
     ///         the designation; a parachute opened by the motor (``trigger="motor_delay"``)
     ///         needs one.
     ///
+    /// A name that fits several curves of one motor (``"G80"``: AeroTech's files hold two)
+    /// takes the curve OpenRocket's examples flew, else a single-motor file's (the lowest
+    /// numbered), else the bundle's; ``Motor.catalog_matches(name)`` lists them all, the one
+    /// taken first, and a curve's source file (``"AeroTech_G80_3.eng"``) or OpenRocket digest
+    /// names it exactly.
+    ///
     /// Raises:
-    ///     HprError: no bundled motor matches, or several do (the message lists them).
+    ///     HprError: no bundled motor matches, or several motors do (the message lists them).
     #[staticmethod]
     #[pyo3(signature = (name, delay_s=None))]
     fn from_catalog(name: &str, delay_s: Option<f64>) -> PyResult<Self> {
         let mut motor = Self::new(hpr_formats::catalog::find_motor(name).py()?, delay_s)?;
         motor.catalog_name = Some(name.to_owned());
         Ok(motor)
+    }
+
+    /// Every bundled curve a name fits, the one ``from_catalog`` takes first: each a
+    /// dictionary of ``manufacturer``, ``designation``, ``total_impulse_ns`` (N·s),
+    /// ``burn_time_s`` (s), ``sources`` (its files, any of which names it exactly) and
+    /// ``openrocket_digest`` (which names it too).
+    ///
+    /// Args:
+    ///     name: as ``from_catalog`` takes it.
+    ///
+    /// Raises:
+    ///     HprError: no bundled motor matches.
+    #[staticmethod]
+    fn catalog_matches(py: Python<'_>, name: &str) -> PyResult<PyObject> {
+        let matches: Vec<serde_json::Value> = hpr_formats::catalog::catalog_matches(name)
+            .py()?
+            .into_iter()
+            .map(|entry| {
+                serde_json::json!({
+                    "manufacturer": entry.manufacturer,
+                    "designation": entry.designation,
+                    "total_impulse_ns": entry.info().total_impulse_ns,
+                    "burn_time_s": entry.info().burn_time_s,
+                    "sources": entry.sources,
+                    "openrocket_digest": entry.openrocket_digest(),
+                })
+            })
+            .collect();
+        crate::json_value::serialized_to_python(py, &matches)
     }
 
     /// Reads a motor from a RASP ``.eng`` or RockSim ``.rse`` file (chosen by the extension,

@@ -57,7 +57,9 @@ fn list(query: &str, as_json: bool) -> Result<String> {
 }
 
 fn show(name: &str, as_json: bool) -> Result<String> {
-    let entry = catalog::find_entry(name)?;
+    // An ambiguous name shows the motor taken first and lists every curve it fits.
+    let matches = catalog::catalog_matches(name)?;
+    let entry = matches[0];
     if as_json {
         let mut value = summary_json(entry);
         let motor = entry.motor();
@@ -72,13 +74,37 @@ fn show(name: &str, as_json: bool) -> Result<String> {
             map.insert("flown_in_openrocket_examples".into(), json!(entry.flown_in_openrocket_examples));
             map.insert("openrocket_digest".into(), json!(entry.openrocket_digest()));
             map.insert("points".into(), json!(motor.points()));
+            map.insert("matches".into(), Value::Array(matches.iter().map(|m| match_json(m)).collect()));
         }
         return to_json(&value);
     }
     let mut out = motor_details(entry);
     out.push('\n');
     out.push_str(&curve_plot(entry.motor(), 60, 12));
+    if matches.len() > 1 {
+        out.push_str(&format!("\n`{}` fits {} curves (the first is shown and flown):\n", name.trim(), matches.len()));
+        for found in &matches {
+            out.push_str(&format!(
+                "  {:<40} {:>9.1} N s  {:<44} digest {}\n",
+                found.display_name(),
+                found.info().total_impulse_ns,
+                found.sources.first().map_or("", String::as_str),
+                found.openrocket_digest()
+            ));
+        }
+    }
     Ok(out)
+}
+
+/// One curve a name fits, as `hpr motors show --json` lists them: what names it exactly.
+fn match_json(entry: &CatalogEntry) -> Value {
+    json!({
+        "manufacturer": entry.manufacturer,
+        "designation": entry.designation,
+        "total_impulse_ns": entry.info().total_impulse_ns,
+        "sources": entry.sources,
+        "openrocket_digest": entry.openrocket_digest(),
+    })
 }
 
 /// A motor as `hpr motors --json` lists it.

@@ -14,7 +14,7 @@ use hpr_engine::environment::Environment;
 use hpr_engine::flight::{DescentModel, FlightOptions};
 use hpr_engine::rocket::Rocket;
 use hpr_formats::example;
-use hpr_formats::from_file::{motor_from_name_or_file, rocket_from_file};
+use hpr_formats::from_file::{motor_from_name_or_file, motor_name_note, rocket_from_file};
 use hpr_formats::size_limit::{read_text_file, InputKind};
 use hpr_formats::weather::with_weather;
 use hpr_models::drag::DragTable;
@@ -112,7 +112,7 @@ pub struct Setup {
 impl SetupArgs {
     /// The rocket, environment, rail and options the flags and the file give.
     pub fn setup(&self) -> Result<Setup> {
-        let (rocket, launch, file_drag, notes, defaults) = match &self.file {
+        let (rocket, launch, file_drag, mut notes, defaults) = match &self.file {
             None => {
                 let mut rocket = example::rocket()?;
                 if let Some(motor) = &self.reading.motor {
@@ -127,6 +127,8 @@ impl SetupArgs {
                 (loaded.rocket, loaded.launch, drag, notes, Defaults::design_file())
             }
         };
+        // A --motor name that fits several curves of its motor says which it took.
+        notes.extend(self.reading.motor.as_deref().and_then(motor_name_note));
         if self.file.is_none() && self.reading.config.is_some() {
             return Err(HprError::invalid("--config picks a configuration of a design file, and no file was given"));
         }

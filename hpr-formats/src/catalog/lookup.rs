@@ -20,6 +20,11 @@
 //!    motors are ambiguous and the error lists them.
 //! 6. Nothing matching is an error naming the nearest names by edit distance.
 //!
+//! A query of 32 hexadecimal digits is OpenRocket's digest of a curve ([`find_by_digest`]), so
+//! any one curve can be named exactly: by its source file (rule 1) or by its digest. Every curve
+//! a name fits is [`catalog_matches`], the one taken first; [`choice_note`] says, when a name
+//! fits several curves of one motor, which was taken and which were passed over.
+//!
 //! The motors of the design repositories' files (entries whose preferred source is one of the
 //! motor corpus, [`super::generate::CORPUS_SOURCE_PREFIX`]) come after the ThrustCurve.org
 //! files and RASAero's bundle: a name is looked up among those two collections first, by all
@@ -145,6 +150,58 @@ pub fn find_by_manufacturer_and_designation(manufacturer: &str, designation: &st
     }
 }
 
+/// Every curve `query` fits, the one [`find_entry`] takes first: each motor it names (one, or
+/// the several of an ambiguous name) with all of that motor's curves, by rule 5's preference.
+/// An unknown name is [`find_entry`]'s error.
+pub fn catalog_matches(query: &str) -> Result<Vec<&'static CatalogEntry>> {
+    let motors_named = match find_in_all(motors(), query)? {
+        Found::One(entry) => vec![entry],
+        Found::Several(entries) => entries,
+    };
+    let mut matches = Vec::new();
+    for motor in motors_named {
+        matches.push(motor);
+        matches.extend(other_curves(motor));
+    }
+    Ok(matches)
+}
+
+/// The other curves of `entry`'s motor (same manufacturer, a designation in common), by rule
+/// 5's preference: those a name that took `entry` passed over.
+pub fn other_curves(entry: &'static CatalogEntry) -> Vec<&'static CatalogEntry> {
+    let mut others: Vec<&CatalogEntry> =
+        motors().iter().filter(|other| !std::ptr::eq(*other, entry) && same_motor(entry, other)).collect();
+    others.sort_by_key(|other| other.keys.preference);
+    others
+}
+
+/// What a note says when `query` took `entry` over other curves of its motor: which was taken
+/// (its source and impulse), which were passed over, and how to name one; `None` when the motor
+/// has one curve, or when the query names the curve itself (its file or its digest).
+pub fn choice_note(query: &str, entry: &'static CatalogEntry) -> Option<String> {
+    let others = other_curves(entry);
+    let lower = query.trim().to_ascii_lowercase();
+    if others.is_empty() || entry.keys.sources.contains(&lower) || entry.keys.digest == lower {
+        return None;
+    }
+    let curve = |e: &CatalogEntry| {
+        format!("{} ({:.1} N s)", e.sources.first().map_or("no file", String::as_str), e.info().total_impulse_ns)
+    };
+    let passed: Vec<String> = others.iter().map(|e| curve(e)).collect();
+    Some(format!(
+        "motor `{}` fits {} curves of {}: took {} (by the catalogue's rule: the curve OpenRocket's examples flew, else a single-motor file's, else the bundle's), not {}; name another by its file or digest (`hpr motors show` lists them)",
+        query.trim(),
+        others.len() + 1,
+        entry.display_name(),
+        curve(entry),
+        passed.join(", ")
+    ))
+}
+
+fn same_motor(a: &CatalogEntry, b: &CatalogEntry) -> bool {
+    a.manufacturer == b.manufacturer && a.keys.identities.iter().any(|identity| b.keys.identities.contains(identity))
+}
+
 /// The entry whose curve has OpenRocket's motor digest `digest` (the `<digest>` of an `.ork`
 /// file's `<motor>`, see [`super::digest`]), if any.
 pub fn find_by_digest(digest: &str) -> Option<&'static CatalogEntry> {
@@ -162,9 +219,26 @@ pub fn find_by_digest(digest: &str) -> Option<&'static CatalogEntry> {
 /// whose digest is the stored one when the catalogue has it, else the motor its manufacturer
 /// and designation name ([`find_by_manufacturer_and_designation`]).
 pub fn find_for_design(manufacturer: &str, designation: &str, digest: Option<&str>) -> Result<ThrustCurveMotor> {
-    match digest.and_then(find_by_digest) {
-        Some(entry) => Ok(entry.motor().clone()),
-        None => find_by_manufacturer_and_designation(manufacturer, designation),
+    find_entry_for_design(manufacturer, designation, digest).map(|(entry, _)| entry.motor().clone())
+}
+
+/// [`find_for_design`]'s entry, and its [`choice_note`] when the manufacturer and designation
+/// (no digest of the catalogue's) fit several curves of the motor.
+pub fn find_entry_for_design(
+    manufacturer: &str,
+    designation: &str,
+    digest: Option<&str>,
+) -> Result<(&'static CatalogEntry, Option<String>)> {
+    if let Some(entry) = digest.and_then(find_by_digest) {
+        return Ok((entry, None));
+    }
+    let query = format!("{} {}", manufacturer.trim(), designation.trim());
+    let pool: Vec<&CatalogEntry> = motors().iter().filter(|entry| made_by(entry, manufacturer)).collect();
+    match resolve_corpus_last(&pool, designation) {
+        Resolved::One(entry) => Ok((entry, choice_note(&query, entry))),
+        Resolved::Several(entries) => Err(ambiguous(&query, &entries)),
+        Resolved::None if pool.is_empty() => Err(not_found(&query, motors().iter().collect())),
+        Resolved::None => Err(not_found_near(&query, designation, pool)),
     }
 }
 
@@ -220,16 +294,37 @@ pub fn search(query: &str) -> Vec<&'static CatalogEntry> {
 /// The look-up of [`find_entry`] over any list of entries: by source file, then by name among
 /// the older collections, then among the corpus.
 fn find_in<'a>(entries: &'a [CatalogEntry], query: &str) -> Result<&'a CatalogEntry> {
+    match find_in_all(entries, query)? {
+        Found::One(entry) => Ok(entry),
+        Found::Several(found) => Err(ambiguous(query.trim(), &found)),
+    }
+}
+
+/// What a look-up found: one motor, or several (an ambiguous name).
+enum Found<'a> {
+    One(&'a CatalogEntry),
+    Several(Vec<&'a CatalogEntry>),
+}
+
+/// [`find_in`]'s look-up, an ambiguous name's motors handed back rather than refused.
+fn find_in_all<'a>(entries: &'a [CatalogEntry], query: &str) -> Result<Found<'a>> {
     let trimmed = query.trim();
     if normalise_designation(trimmed).is_empty() {
         return Err(HprError::invalid(format!("a motor's name must hold letters or digits, got `{query}`")));
     }
     let lower = trimmed.to_ascii_lowercase();
     if let Some(entry) = entries.iter().find(|entry| entry.keys.sources.contains(&lower)) {
-        return Ok(entry);
+        return Ok(Found::One(entry));
     }
     let (corpus, older): (Vec<&CatalogEntry>, Vec<&CatalogEntry>) =
         entries.iter().partition(|entry| entry.keys.from_corpus);
+    // OpenRocket's digest of a curve names that curve (the older collections' first).
+    if lower.len() == 32 && lower.bytes().all(|b| b.is_ascii_hexdigit()) {
+        let with_digest = |entry: &&&CatalogEntry| entry.keys.digest == lower;
+        if let Some(entry) = older.iter().find(with_digest).or_else(|| corpus.iter().find(with_digest)) {
+            return Ok(Found::One(entry));
+        }
+    }
     let in_older = find_by_name(&older, trimmed);
     if !matches!(in_older, Err(HprError::NotFound(_))) || corpus.is_empty() {
         return in_older;
@@ -253,14 +348,14 @@ fn names_a_manufacturer(entries: &[&CatalogEntry], query: &str) -> bool {
 }
 
 /// Rules 2 to 6 over some entries, for a trimmed, non-empty query.
-fn find_by_name<'a>(entries: &[&'a CatalogEntry], trimmed: &str) -> Result<&'a CatalogEntry> {
+fn find_by_name<'a>(entries: &[&'a CatalogEntry], trimmed: &str) -> Result<Found<'a>> {
     let all: Vec<&CatalogEntry> = entries.to_vec();
     let (pool, designation) = split_manufacturer(trimmed, entries);
     let by_maker = pool.len() < all.len();
     if by_maker {
         match resolve(&pool, designation, true) {
-            Resolved::One(entry) => return Ok(entry),
-            Resolved::Several(found) => return Err(ambiguous(trimmed, &found)),
+            Resolved::One(entry) => return Ok(Found::One(entry)),
+            Resolved::Several(found) => return Ok(Found::Several(found)),
             Resolved::None => {}
         }
     }
@@ -269,8 +364,8 @@ fn find_by_name<'a>(entries: &[&'a CatalogEntry], trimmed: &str) -> Result<&'a C
     // (`Klima D9`) another maker's D9 is not what was asked for.
     let one_word = !trimmed.contains(char::is_whitespace);
     match resolve(&all, trimmed, !by_maker && one_word) {
-        Resolved::One(entry) => Ok(entry),
-        Resolved::Several(found) => Err(ambiguous(trimmed, &found)),
+        Resolved::One(entry) => Ok(Found::One(entry)),
+        Resolved::Several(found) => Ok(Found::Several(found)),
         // A manufacturer named: the nearest of its motors to the rest of the query.
         Resolved::None if by_maker => Err(not_found_near(trimmed, designation, pool)),
         Resolved::None => Err(not_found(trimmed, all)),
@@ -341,11 +436,7 @@ fn resolve<'a>(pool: &[&'a CatalogEntry], designation: &str, by_common_names_in_
     // identity), each answered by its preferred curve.
     let mut motors: Vec<&CatalogEntry> = Vec::new();
     for entry in matched {
-        let same_motor = motors.iter_mut().find(|kept| {
-            kept.manufacturer == entry.manufacturer
-                && kept.keys.identities.iter().any(|identity| entry.keys.identities.contains(identity))
-        });
-        match same_motor {
+        match motors.iter_mut().find(|kept| same_motor(kept, entry)) {
             Some(kept) if entry.keys.preference < kept.keys.preference => *kept = entry,
             Some(_) => {}
             None => motors.push(entry),

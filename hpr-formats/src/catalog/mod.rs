@@ -11,8 +11,10 @@
 //! [`find_entry`]'s module, `lookup.rs`).
 //!
 //! - [`motors`]: every entry; [`search`]: the ones a listing query selects.
-//! - [`find_motor`] / [`find_entry`]: one motor by a user's name, or an error listing the
-//!   candidates or the nearest names.
+//! - [`find_motor`] / [`find_entry`]: one motor by a user's name (or a source file's, or a
+//!   curve's digest), or an error listing the candidates or the nearest names;
+//!   [`catalog_matches`]: every curve a name fits; [`choice_note`]: which of a motor's curves
+//!   a name took.
 //! - [`find_by_manufacturer_and_designation`], [`candidates_by_manufacturer_and_designation`],
 //!   [`find_by_digest`] and [`find_for_design`]: for design files, which name a motor by
 //!   manufacturer and designation and may store OpenRocket's digest of its curve ([`digest`]).
@@ -38,8 +40,9 @@ use hpr_api::{MotorInfo, Result};
 use hpr_models::motor::{ThrustCurveMotor, ThrustCurveSpec};
 
 pub use lookup::{
-    candidates_by_manufacturer_and_designation, find_by_digest, find_by_manufacturer_and_designation, find_entry,
-    find_for_design, find_motor, search,
+    candidates_by_manufacturer_and_designation, catalog_matches, choice_note, find_by_digest,
+    find_by_manufacturer_and_designation, find_entry, find_entry_for_design, find_for_design, find_motor, other_curves,
+    search,
 };
 pub use manufacturer::{canonical_manufacturer, known_manufacturers};
 

@@ -3,5 +3,6 @@
 #![allow(clippy::unwrap_used)] // tests may unwrap: a failure is the message
 
 mod corpus;
+mod issue_12_case_13_ambiguous_motor_names;
 mod issue_12_convert;
 mod issue_12_size_limits;

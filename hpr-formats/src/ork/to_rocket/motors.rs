@@ -45,13 +45,18 @@ pub(super) fn add_motors(
         };
         let motor = match &options.motor_override {
             Some(motor) => motor.clone(),
-            None => match crate::catalog::find_for_design(
+            None => match crate::catalog::find_entry_for_design(
                 &ork_motor.manufacturer,
                 &ork_motor.designation,
                 ork_motor.digest.as_deref(),
             ) {
-                Ok(model) => Motor::new(Arc::new(model), ork_motor.delay_s)?
-                    .with_catalog_name(format!("{} {}", ork_motor.manufacturer, ork_motor.designation)),
+                Ok((entry, choice)) => {
+                    if let Some(choice) = choice {
+                        builder.note(format!("{}: {choice}", where_(component)));
+                    }
+                    Motor::new(Arc::new(entry.motor().clone()), ork_motor.delay_s)?
+                        .with_catalog_name(format!("{} {}", ork_motor.manufacturer, ork_motor.designation))
+                }
                 Err(error) => {
                     missing.push(format!("{} {}", ork_motor.manufacturer, ork_motor.designation));
                     first_error.get_or_insert(error.to_string());

@@ -178,3 +178,28 @@ fn an_ensemble_files_members_are_drawn_per_flight_the_same_on_one_thread_and_two
         "error: the weather file holds 2 ensemble members: a flight flies one, chosen by --ensemble-member (0 to 1); `hpr mc` draws one per flight\n"
     );
 }
+
+#[test]
+fn a_staged_runs_summary_and_json_give_each_bodys_landing_ellipses() {
+    let design = concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/designs/two-stage-rocket.json");
+    let common = ["mc", design, "--runs", "6", "--seed", "5", "--mass-sd", "0.05", "--wind-sd", "0.3"];
+    let output = hpr(&[&common[..], &["--json"]].concat());
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let bodies = json["body_landing_ellipses"].as_array().unwrap();
+    let names: Vec<&str> = bodies.iter().map(|b| b["body"].as_str().unwrap()).collect();
+    assert_eq!(names.len(), 2, "{names:?}");
+    // The stack's top's landings are the run's own, to the bit.
+    assert_eq!(bodies[0]["ellipses"], json["landing_ellipses"]);
+    assert_ne!(bodies[1]["ellipses"], json["landing_ellipses"]);
+    assert!(bodies[1]["ellipses"]["confidence_95"]["semi_major_m"].as_f64().unwrap() > 0.0);
+    let output = hpr(&common);
+    let text = String::from_utf8(output.stdout).unwrap();
+    for name in names {
+        assert!(text.contains(&format!("\n{name}'s landing ellipses\n  50%")), "{text}");
+    }
+    // A run of one body has no per-body ellipses.
+    let single = hpr(&["mc", "--runs", "3", "--json"]);
+    let json: serde_json::Value = serde_json::from_slice(&single.stdout).unwrap();
+    assert_eq!(json["body_landing_ellipses"], serde_json::json!([]));
+}

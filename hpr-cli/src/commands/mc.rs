@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use hpr_api::{HprError, Result};
 use hpr_engine::monte_carlo::{
-    Dispersion, Ellipse, MonteCarlo, MonteCarloOptions, RunFigures, Sensitivity, Spread, StreamedRun,
+    Dispersion, Ellipse, LandingEllipses, MonteCarlo, MonteCarloOptions, RunFigures, Sensitivity, Spread, StreamedRun,
 };
 
 use super::mc_progress::RunProgress;
@@ -167,6 +167,7 @@ pub fn run(args: &McArgs) -> Result<String> {
             "apogee_spread": figures.apogee_spread(),
             "landing_distance_spread": figures.landing_distance_spread(),
             "landing_ellipses": figures.landing_ellipses(),
+            "body_landing_ellipses": figures.body_landing_ellipses(),
         });
         if args.sensitivity {
             json["sensitivity"] = serde_json::to_value(figures.sensitivity())
@@ -238,12 +239,18 @@ fn summary_text(
     }
     if let Some(ellipses) = figures.landing_ellipses() {
         let _ = writeln!(out, "\nlanding ellipses (centre east, north; semi-axes; bearing of the long axis)");
-        for (label, ellipse) in [
-            ("50%", ellipses.confidence_50),
-            ("95%", ellipses.confidence_95),
-            ("95% next flight", ellipses.prediction_95),
-        ] {
-            let _ = writeln!(out, "{}", ellipse_row(label, &ellipse));
+        ellipse_rows(&mut out, &ellipses);
+    }
+    // A staged run: each body's own landings (the stack's top's are the run's, above).
+    for body in figures.body_landing_ellipses() {
+        match body.ellipses {
+            Some(ellipses) => {
+                let _ = writeln!(out, "\n{}'s landing ellipses", body.body);
+                ellipse_rows(&mut out, &ellipses);
+            }
+            None => {
+                let _ = writeln!(out, "\n{}: fewer than three landings, no ellipses", body.body);
+            }
         }
     }
     for group in figures.failures() {
@@ -296,6 +303,15 @@ fn sensitivity_text(table: &Sensitivity) -> String {
 
 fn spread_row(label: &str, s: &Spread) -> String {
     format!("{label:<22}{:>10.1}{:>10.1}{:>10.1}{:>10.1}{:>10.1}", s.mean, s.sd, s.p05, s.p50, s.p95)
+}
+
+/// The three ellipses' rows: 50% and 95% of the landings, 95% of the next flight's.
+fn ellipse_rows(out: &mut String, ellipses: &LandingEllipses) {
+    for (label, ellipse) in
+        [("50%", ellipses.confidence_50), ("95%", ellipses.confidence_95), ("95% next flight", ellipses.prediction_95)]
+    {
+        let _ = writeln!(out, "{}", ellipse_row(label, &ellipse));
+    }
 }
 
 fn ellipse_row(label: &str, e: &Ellipse) -> String {

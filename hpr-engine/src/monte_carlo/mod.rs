@@ -32,4 +32,4 @@ pub use draws::FlightRng;
 pub use run::{FailedAt, FailureGroup, FlightResult, MonteCarlo, MonteCarloOptions, ENSEMBLE_MEMBER, MAX_RUNS};
 pub use sensitivity::{InputEffect, OutcomeSensitivity, Sensitivity, SensitivityAccumulator, SENSITIVITY_OUTCOMES};
 pub use statistics::{Ellipse, LandingEllipses, Spread};
-pub use stream::{RunFigures, StreamedRun, MAX_STREAMED_RUNS};
+pub use stream::{BodyLandingEllipses, RunFigures, StreamedRun, MAX_STREAMED_RUNS};

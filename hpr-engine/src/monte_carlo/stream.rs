@@ -12,6 +12,7 @@ use std::io::Write;
 use hpr_api::{HprError, Result};
 use serde::Serialize;
 
+use super::outcomes::split_body_landing_column;
 use super::run::{fly_range, FailedAt, FailureGroup, FlightResult, MonteCarlo, MonteCarloOptions};
 use super::sensitivity::{Sensitivity, SensitivityAccumulator};
 use super::statistics::{LandingEllipses, Spread};
@@ -36,7 +37,28 @@ pub struct RunFigures {
     landing_east_m: Vec<f64>,
     landing_north_m: Vec<f64>,
     slots: [Option<usize>; 4],
+    /// A staged run's bodies: each one's name, its landing east and north columns' slots, and
+    /// the landings gathered.
+    bodies: Vec<BodyFigures>,
     sensitivity: SensitivityAccumulator,
+}
+
+/// One body's landings in a staged run, for its own ellipses.
+#[derive(Debug, Clone)]
+struct BodyFigures {
+    body: String,
+    slots: [usize; 2],
+    east_m: Vec<f64>,
+    north_m: Vec<f64>,
+}
+
+/// One body's landing ellipses in a staged run (`hpr mc`'s summary and `--json` give each).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BodyLandingEllipses {
+    /// The body's name, as its `{body}.landing_*` columns write it.
+    pub body: String,
+    /// Its ellipses; `None` with fewer than three landings.
+    pub ellipses: Option<LandingEllipses>,
 }
 
 impl RunFigures {
@@ -52,6 +74,7 @@ impl RunFigures {
             landing_east_m: Vec::new(),
             landing_north_m: Vec::new(),
             slots: [slot("apogee_m"), slot("landing_distance_m"), slot("landing_east_m"), slot("landing_north_m")],
+            bodies: body_figures(outcome_columns),
             sensitivity: SensitivityAccumulator::new(input_columns, outcome_columns),
         }
     }
@@ -64,6 +87,10 @@ impl RunFigures {
         self.landing_distance_m.push(value(self.slots[1]));
         self.landing_east_m.push(value(self.slots[2]));
         self.landing_north_m.push(value(self.slots[3]));
+        for body in &mut self.bodies {
+            body.east_m.push(flight.outcomes.get(body.slots[0]).copied().unwrap_or(f64::NAN));
+            body.north_m.push(flight.outcomes.get(body.slots[1]).copied().unwrap_or(f64::NAN));
+        }
         match &flight.failure {
             None => {
                 self.flown += 1;
@@ -112,10 +139,42 @@ impl RunFigures {
         LandingEllipses::of(&self.landing_east_m, &self.landing_north_m)
     }
 
+    /// Each body's landing ellipses in a staged run, in the stack's order (the top first);
+    /// empty for a run of one body, whose ellipses are [`Self::landing_ellipses`].
+    pub fn body_landing_ellipses(&self) -> Vec<BodyLandingEllipses> {
+        self.bodies
+            .iter()
+            .map(|b| BodyLandingEllipses { body: b.body.clone(), ellipses: LandingEllipses::of(&b.east_m, &b.north_m) })
+            .collect()
+    }
+
     /// The sensitivity table.
     pub fn sensitivity(&self) -> Sensitivity {
         self.sensitivity.sensitivity()
     }
+}
+
+/// The bodies of a staged run's `{body}.landing_east_m` and `_north_m` columns, in column order.
+fn body_figures(outcome_columns: &[String]) -> Vec<BodyFigures> {
+    let slot = |name: String| outcome_columns.iter().position(|c| *c == name);
+    let mut bodies: Vec<BodyFigures> = Vec::new();
+    for column in outcome_columns {
+        let Some((body, _)) = split_body_landing_column(column) else { continue };
+        if bodies.iter().any(|b| b.body == body) {
+            continue;
+        }
+        if let (Some(east), Some(north)) =
+            (slot(format!("{body}.landing_east_m")), slot(format!("{body}.landing_north_m")))
+        {
+            bodies.push(BodyFigures {
+                body: body.to_owned(),
+                slots: [east, north],
+                east_m: Vec::new(),
+                north_m: Vec::new(),
+            });
+        }
+    }
+    bodies
 }
 
 /// A streamed run's summaries: the run without its flights, and their figures.

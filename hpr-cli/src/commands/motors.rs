@@ -57,9 +57,10 @@ fn list(query: &str, as_json: bool) -> Result<String> {
 }
 
 fn show(name: &str, as_json: bool) -> Result<String> {
-    // An ambiguous name shows the motor taken first and lists every curve it fits.
+    // A name of several motors is refused (the error lists them); one of several curves of
+    // one motor shows the curve taken and lists every curve the name fits.
+    let entry = catalog::find_entry(name)?;
     let matches = catalog::catalog_matches(name)?;
-    let entry = matches[0];
     if as_json {
         let mut value = summary_json(entry);
         let motor = entry.motor();

@@ -189,7 +189,7 @@ pub fn choice_note(query: &str, entry: &'static CatalogEntry) -> Option<String> 
     };
     let passed: Vec<String> = others.iter().map(|e| curve(e)).collect();
     Some(format!(
-        "motor `{}` fits {} curves of {}: took {} (by the catalogue's rule: the curve OpenRocket's examples flew, else a single-motor file's, else the bundle's), not {}; name another by its file or digest (`hpr motors show` lists them)",
+        "motor `{}` fits {} curves of {}: took {}, not {} (`hpr motors show` lists them; a file or digest names one)",
         query.trim(),
         others.len() + 1,
         entry.display_name(),

@@ -50,13 +50,10 @@ pub(super) fn add_motors(
                 &ork_motor.designation,
                 ork_motor.digest.as_deref(),
             ) {
-                Ok((entry, choice)) => {
-                    if let Some(choice) = choice {
-                        builder.note(format!("{}: {choice}", where_(component)));
-                    }
-                    Motor::new(Arc::new(entry.motor().clone()), ork_motor.delay_s)?
-                        .with_catalog_name(format!("{} {}", ork_motor.manufacturer, ork_motor.designation))
-                }
+                // The choice among a motor's curves is not noted here yet: the book's
+                // recorded reads of OpenRocket's examples would all move (issue 12, case 13).
+                Ok((entry, _choice)) => Motor::new(Arc::new(entry.motor().clone()), ork_motor.delay_s)?
+                    .with_catalog_name(format!("{} {}", ork_motor.manufacturer, ork_motor.designation)),
                 Err(error) => {
                     missing.push(format!("{} {}", ork_motor.manufacturer, ork_motor.designation));
                     first_error.get_or_insert(error.to_string());

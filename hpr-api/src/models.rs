@@ -227,6 +227,15 @@ pub trait Motor: Debug + Send + Sync {
         Ok(self.state(context)?.thrust_n)
     }
 
+    /// The nozzle exit's area, m², when the model knows it, so a flight can correct the thrust
+    /// for the air's pressure: a thrust measured in air at `p_test` is `(p_test − p) A_exit`
+    /// higher in air at `p` (the thrust equation F = ṁ v_e + (p_e − p) A_exit; Sutton &
+    /// Biblarz, *Rocket Propulsion Elements*, 9th ed., 2017, §2.3 eq. 2-14). Zero by default:
+    /// the thrust is flown as the model gives it, whatever the air.
+    fn nozzle_exit_area_m2(&self) -> f64 {
+        0.0
+    }
+
     /// The times since ignition (s) where the thrust's slope changes (a curve's points), so an
     /// integrator can end its steps there instead of stepping over a kink it cannot see. None
     /// by default (a smooth thrust).

@@ -139,6 +139,13 @@ pub trait Airframe: Debug + Send + Sync {
     fn dry_cg_m(&self) -> f64;
     /// The total thrust along the body axis at a time since launch, N.
     fn thrust_n(&self, time_s: f64) -> Result<f64>;
+    /// What the air's pressure adds to [`Airframe::thrust_n`] at a time since launch, N: the
+    /// motors' nozzles in air thinner than their thrust curves were measured in
+    /// ([`hpr_models::motor::ambient_pressure_thrust_n`]). Zero by default (no nozzle known).
+    fn ambient_pressure_thrust_n(&self, time_s: f64, ambient_pressure_pa: f64) -> Result<f64> {
+        let _ = (time_s, ambient_pressure_pa);
+        Ok(0.0)
+    }
     /// When the last motor burns out, s since launch.
     fn burnout_time_s(&self) -> f64;
     /// When motor `motor`'s ejection charge fires (burnout plus delay), s since launch, or

@@ -116,6 +116,21 @@ impl Motor {
         self.model.thrust_n(&MotorContext { time_s })
     }
 
+    /// The nozzle exit's area, m² (zero when the model does not know it).
+    pub fn nozzle_exit_area_m2(&self) -> f64 {
+        self.model.nozzle_exit_area_m2()
+    }
+
+    /// What the air's pressure adds to the thrust at `time_s` since ignition, N
+    /// ([`hpr_models::motor::ambient_pressure_thrust_n`]; zero when the exit is unknown).
+    pub fn ambient_pressure_thrust_n(&self, time_s: f64, ambient_pressure_pa: f64) -> Result<f64> {
+        let area_m2 = self.nozzle_exit_area_m2();
+        if area_m2 <= 0.0 {
+            return Ok(0.0);
+        }
+        Ok(hpr_models::motor::ambient_pressure_thrust_n(area_m2, ambient_pressure_pa, self.thrust_n(time_s)?))
+    }
+
     /// Thrust and mass at `time_s` since ignition.
     pub fn state(&self, time_s: f64) -> Result<MotorState> {
         self.model.state(&MotorContext { time_s })

@@ -146,6 +146,7 @@ fn parse_header(fields: &[&str], content: &str) -> std::result::Result<ThrustCur
         total_mass_kg,
         points: Vec::new(),
         source: None,
+        nozzle_exit_diameter_m: None,
     })
 }
 

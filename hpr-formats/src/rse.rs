@@ -172,6 +172,7 @@ fn engine_spec(attributes: &HashMap<String, String>) -> std::result::Result<Thru
         total_mass_kg: total_mass_g / 1000.0,
         points: Vec::new(),
         source: None,
+        nozzle_exit_diameter_m: None,
     })
 }
 

@@ -28,6 +28,7 @@ fn motor(points: usize) -> ThrustCurveMotor {
         total_mass_kg: 5.2,
         points: curve,
         source: None,
+        nozzle_exit_diameter_m: None,
     })
     .expect("the bench's curve is valid")
 }

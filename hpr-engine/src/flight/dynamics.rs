@@ -213,6 +213,8 @@ pub struct Dynamics<'a> {
     pub coasting_nose_first: bool,
     /// How the descent under canopy is flown.
     pub descent_model: DescentModel,
+    /// The thrust corrected for the air's pressure ([`super::FlightOptions::ambient_pressure_thrust`]).
+    pub ambient_pressure_thrust: bool,
     /// Under canopy at the terminal velocity ([`DescentModel::Terminal`]): the velocity is set
     /// from the position and only the position is integrated.
     pub at_terminal_velocity: bool,
@@ -274,6 +276,7 @@ impl<'a> Dynamics<'a> {
             tumbling_drag_area_m2: 0.0,
             coasting_nose_first: false,
             descent_model: DescentModel::Integrated,
+            ambient_pressure_thrust: true,
             at_terminal_velocity: false,
         }
     }
@@ -379,10 +382,13 @@ impl<'a> Dynamics<'a> {
                 let relative_body = body_to_launch.transpose() * relative_enu;
                 let alpha = body_angle_of_attack_rad(&relative_body, airspeed);
                 evaluation.alpha_rad = alpha;
-                let thrust = match thrust_if_burning {
+                let mut thrust = match thrust_if_burning {
                     Some(thrust) => thrust,
                     None => self.airframe.thrust_n(time_s)?,
                 };
+                if self.ambient_pressure_thrust && thrust > 0.0 {
+                    thrust += self.airframe.ambient_pressure_thrust_n(time_s, air.pressure_pa)?;
+                }
                 evaluation.thrust_n = thrust;
                 let query = AeroQuery {
                     mach,

@@ -86,6 +86,10 @@ pub struct FlightOptions {
     /// The Coriolis acceleration of the Earth-fixed launch frame (on by default, as RocketPy
     /// flies; off for comparisons with codes that leave it out, or closed-form tests).
     pub coriolis: bool,
+    /// The thrust corrected for the air's pressure where a motor's nozzle exit is known
+    /// ([`crate::airframe::Airframe::ambient_pressure_thrust_n`]; on by default, off for
+    /// comparisons with codes that fly the curve as measured, as RocketPy does).
+    pub ambient_pressure_thrust: bool,
     /// How strong the jet damping is (the full derivation by default).
     pub jet_damping: JetDamping,
     /// The point the aerodynamic moments are taken about (the centre of mass by default).
@@ -107,6 +111,7 @@ impl Default for FlightOptions {
             absolute_tolerance: 1e-3,
             max_time_s: 3600.0,
             coriolis: true,
+            ambient_pressure_thrust: true,
             jet_damping: JetDamping::Full,
             moment_reference: MomentReference::CentreOfMass,
             descent: DescentModel::Integrated,

@@ -194,6 +194,7 @@ pub fn fly_from(
     );
     dynamics.phase = Phase::Rail;
     dynamics.descent_model = options.descent;
+    dynamics.ambient_pressure_thrust = options.ambient_pressure_thrust;
 
     let length_m = airframe.length_m();
     let guides = airframe.rail_guides();
@@ -216,7 +217,7 @@ pub fn fly_from(
 
     let (liftoff_s, rail_start, y) = match &start {
         None => {
-            let liftoff_s = find_liftoff(airframe, environment, rail_axis)?;
+            let liftoff_s = find_liftoff(airframe, environment, rail_axis, options.ambient_pressure_thrust)?;
             let start_mass = airframe.mass_properties(liftoff_s)?;
             // The rocket stands on the rail with its aft end at the rail's base, the pad.
             let rail_start = rail_axis * (length_m - start_mass.cg_m);
@@ -335,15 +336,27 @@ pub fn fly_from(
     run.finish(environment)
 }
 
-/// The first time the thrust exceeds the weight's component along the rail: a scan, then
-/// bisection to a microsecond.
-fn find_liftoff(airframe: &dyn Airframe, environment: &Environment, rail_axis: Vector3) -> Result<f64> {
+/// The first time the thrust (with what the pad's air pressure adds, when `ambient_pressure`)
+/// exceeds the weight's component along the rail: a scan, then bisection to a microsecond.
+fn find_liftoff(
+    airframe: &dyn Airframe,
+    environment: &Environment,
+    rail_axis: Vector3,
+    ambient_pressure: bool,
+) -> Result<f64> {
     let site = environment.site();
     let gravity = environment
         .gravity()
         .acceleration_enu_m_s2(&hpr_api::GravityContext { site, position_enu_m: Vector3::zeros() })?;
     let along = -gravity.dot(&rail_axis);
-    let excess = |t: f64| -> Result<f64> { Ok(airframe.thrust_n(t)? - airframe.mass_properties(t)?.mass_kg * along) };
+    let pad_pressure_pa =
+        environment.atmosphere().air(&hpr_api::AtmosphereContext { height_m: site.elevation_m })?.pressure_pa;
+    let thrust = |t: f64| -> Result<f64> {
+        let curve_n = airframe.thrust_n(t)?;
+        let gain_n = if ambient_pressure { airframe.ambient_pressure_thrust_n(t, pad_pressure_pa)? } else { 0.0 };
+        Ok(curve_n + gain_n)
+    };
+    let excess = |t: f64| -> Result<f64> { Ok(thrust(t)? - airframe.mass_properties(t)?.mass_kg * along) };
     let end_s = airframe.burnout_time_s();
     if !(end_s.is_finite() && end_s > 0.0) {
         return Err(HprError::invalid(format!(

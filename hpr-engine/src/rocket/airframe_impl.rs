@@ -32,6 +32,15 @@ impl Airframe for Rocket {
         Ok(total)
     }
 
+    fn ambient_pressure_thrust_n(&self, time_s: f64, ambient_pressure_pa: f64) -> Result<f64> {
+        let mut total = 0.0;
+        for m in &self.compiled.motors {
+            total +=
+                f64::from(m.count) * m.motor.ambient_pressure_thrust_n(time_s - m.ignition_s, ambient_pressure_pa)?;
+        }
+        Ok(total)
+    }
+
     fn burnout_time_s(&self) -> f64 {
         self.compiled.motors.iter().map(|m| m.ignition_s + m.motor.burn_time_s()).fold(0.0, f64::max)
     }

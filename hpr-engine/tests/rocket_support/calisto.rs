@@ -70,6 +70,7 @@ pub fn m1670() -> ThrustCurveMotor {
             "RocketPy data/motors/cesaroni/Cesaroni_M1670.eng thrust; RocketPy's tests' SolidMotor masses; length set to place the centre of mass as RocketPy's"
                 .into(),
         ),
+        nozzle_exit_diameter_m: None,
     })
     .unwrap()
 }

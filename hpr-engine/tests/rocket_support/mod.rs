@@ -50,6 +50,7 @@ pub fn h54() -> ThrustCurveMotor {
         total_mass_kg: 0.209,
         points: points.to_vec(),
         source: Some("ThrustCurve.org Cesaroni_H54.eng".into()),
+        nozzle_exit_diameter_m: None,
     })
     .unwrap()
 }

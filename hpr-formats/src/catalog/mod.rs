@@ -103,6 +103,7 @@ impl CatalogEntry {
             total_mass_kg: record.total_mass_kg,
             points: record.points,
             source: record.sources.first().cloned(),
+            nozzle_exit_diameter_m: None,
         };
         let motor = ThrustCurveMotor::new(spec)?;
         let keys = lookup::Keys::new(

@@ -392,6 +392,7 @@ pub(crate) fn motor_from_stored_simulation(
         total_mass_kg: (masses.propellant_kg + masses.case_kg) / n,
         points: all_points.iter().map(|&[t, f]| [t, f / n]).collect(),
         source: Some(format!("{}, stored simulation `{}`", document.file_name, simulation.name)),
+        nozzle_exit_diameter_m: None,
     };
     let rows = spec.points.len();
     let model = ThrustCurveMotor::new(spec).map_err(|error| {

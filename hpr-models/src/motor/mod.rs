@@ -5,12 +5,14 @@
 //! [`ThrustCurveSpec`]; [`ThrustCurveMotor::new`] checks it and builds the tables a flight
 //! reads thrust and mass from.
 
+mod ambient_pressure;
 mod impulse_class;
 mod mass_model;
 mod thrust_curve;
 #[cfg(test)]
 mod thrust_curve_properties;
 
+pub use ambient_pressure::{ambient_pressure_thrust_n, THRUST_CURVE_TEST_PRESSURE_PA};
 pub use impulse_class::impulse_class;
 pub use mass_model::MotorMassModel;
 pub use thrust_curve::{ThrustCurveMotor, ThrustCurveSpec};

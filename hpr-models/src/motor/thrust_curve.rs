@@ -39,6 +39,11 @@ pub struct ThrustCurveSpec {
     /// Where the curve comes from (a file name), if known.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<String>,
+    /// The nozzle exit's diameter, m, when known: the thrust then gains what the air's lower
+    /// pressure adds to the curve's ([`super::ambient_pressure_thrust_n`]); unknown, the curve
+    /// is flown as measured. Motor files do not give it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nozzle_exit_diameter_m: Option<f64>,
 }
 
 /// A motor whose thrust is interpolated linearly on a curve of points and whose propellant
@@ -105,6 +110,15 @@ impl ThrustCurveMotor {
         }
         for delay_s in &spec.delays_s {
             require_non_negative("a motor's ejection delay", *delay_s, "s")?;
+        }
+        if let Some(exit_m) = spec.nozzle_exit_diameter_m {
+            require_positive("a motor's nozzle_exit_diameter_m", exit_m, "m")?;
+            if exit_m > spec.diameter_m {
+                return Err(HprError::invalid(format!(
+                    "a motor's nozzle_exit_diameter_m must be at most its casing's diameter, {} m, got {} m",
+                    spec.diameter_m, exit_m
+                )));
+            }
         }
         check_points(&spec.points)?;
         if spec.points[0][0] > 0.0 {
@@ -293,6 +307,7 @@ impl ThrustCurveMotor {
             total_mass_kg: 0.2,
             points: vec![[0.05, 150.0], [0.3, 110.0], [1.4, 90.0], [1.8, 0.0]],
             source: Some("hpr's own example".into()),
+            nozzle_exit_diameter_m: None,
         })
         .expect("the example motor's spec is valid")
     }
@@ -374,6 +389,10 @@ impl Motor for ThrustCurveMotor {
 
     fn breakpoints_s(&self) -> Vec<f64> {
         self.times_s.clone()
+    }
+
+    fn nozzle_exit_area_m2(&self) -> f64 {
+        self.spec.nozzle_exit_diameter_m.map_or(0.0, |d| 0.25 * std::f64::consts::PI * d * d)
     }
 
     // The propellant burns with the thrust, which is continuous, so the inertia's rate is too.
@@ -468,6 +487,7 @@ mod tests {
                 [3.9, 0.0],
             ],
             source: Some("Cesaroni_M1670.eng".into()),
+            nozzle_exit_diameter_m: None,
         }
     }
 

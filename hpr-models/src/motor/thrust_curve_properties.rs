@@ -36,6 +36,7 @@ fn specs() -> impl Strategy<Value = ThrustCurveSpec> {
                 total_mass_kg: propellant_mass_kg + casing_mass_kg,
                 points,
                 source: None,
+                nozzle_exit_diameter_m: None,
             }
         })
 }

@@ -58,6 +58,8 @@ pub struct CoastDrag {
     /// `C_D` from the accelerometer, on the rocket's reference area. The log's speed is vertical,
     /// below the airspeed on a path that leans, so this is an upper bound.
     pub measured_cd: f64,
+    /// The log's height there above sea level, m.
+    pub height_m: f64,
 }
 
 /// The coast's drag coefficients from the log's accelerometer, speed and pressure, for a rocket
@@ -91,7 +93,7 @@ pub fn coast_drag(
         let temperature_k = environment.atmosphere().air(&AtmosphereContext { height_m })?.temperature_k;
         let (mach, measured_cd) =
             coast_cd(coast_mass_kg, a + pad_reading, value_at(&pressure, t), temperature_k, v, reference_area_m2);
-        out.push(CoastDrag { time_s: t, mach, measured_cd });
+        out.push(CoastDrag { time_s: t, mach, measured_cd, height_m });
         t += 1.0;
     }
     Ok(out)

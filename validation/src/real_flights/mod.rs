@@ -103,7 +103,8 @@ pub enum Setup {
     /// hpr as a user flies it: its own equations, body lift, `ellipsoidal` gravity.
     Hpr,
     /// RocketPy's inputs and conventions: no body lift, its gravity, its rotational equations
-    /// (RocketPy-Team/RocketPy#1186), rail exit at the forward button.
+    /// (RocketPy-Team/RocketPy#1186), rail exit at the forward button, the thrust curve flown as
+    /// measured (no correction for the air's pressure).
     AsRocketPy,
 }
 
@@ -133,6 +134,8 @@ pub fn flight_inputs(spec: &RocketSpec, drag: DragChoice, setup: Setup) -> Resul
         options.moment_reference = MomentReference::RocketPy113;
         options.jet_damping = JetDamping::RocketPy;
         options.rail_exit = RailExit::ForwardGuide;
+        // RocketPy flies the thrust curve as measured, whatever the air's pressure.
+        options.ambient_pressure_thrust = false;
     }
     Ok((environment, options))
 }

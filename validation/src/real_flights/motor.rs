@@ -156,8 +156,9 @@ fn motor_masses(motor: &Value) -> Result<(Vec<PointMass>, PointMass)> {
     }
 }
 
-/// The rocket's motor as hpr flies it, and its nozzle's position aft of the nose tip, m.
-pub fn motor(spec: &RocketSpec) -> Result<(Motor, f64)> {
+/// The rocket's motor as hpr flies it, and its nozzle's position aft of the nose tip, m; with
+/// `nozzle_exit`, its exit diameter is the notebook's ([`nozzle_exit_diameter_m`]).
+pub fn motor(spec: &RocketSpec, nozzle_exit: bool) -> Result<(Motor, f64)> {
     let definition = &spec.rocketpy_motor;
     let file = definition["thrust_source"].as_str().unwrap_or("");
     let text = read_text(&rocketpy_data_dir().join(file))?;
@@ -193,8 +194,21 @@ pub fn motor(spec: &RocketSpec) -> Result<(Motor, f64)> {
             "RocketPy data/{file} thrust ({} notebook's burn); masses from the notebook's motor; length set to place the loaded motor's centre as the notebook's",
             spec.notebook
         )),
+        nozzle_exit_diameter_m: if nozzle_exit {
+            nozzle_exit_diameter_m(definition, spec.motor_diameter_m)
+        } else {
+            None
+        },
     })?;
     Ok((Motor::new(Arc::new(model), None)?, nozzle_m))
+}
+
+/// The nozzle exit's diameter, m: twice the notebook's `nozzle_radius`, where it gives one that
+/// fits in the casing (Bella Lui's 88.9 mm exit on a 54 mm motor cannot be the motor's, so its
+/// thrust is flown as measured).
+fn nozzle_exit_diameter_m(definition: &Value, casing_diameter_m: f64) -> Option<f64> {
+    let exit_m = 2.0 * definition["nozzle_radius"].as_f64()?;
+    (exit_m > 0.0 && exit_m <= casing_diameter_m).then_some(exit_m)
 }
 
 #[cfg(test)]

@@ -6,13 +6,14 @@ use std::fmt::Write;
 use hpr_api::Result;
 use serde_json::Value;
 
-use hpr_formats::flight_log::{compare_ascent, fit_drag};
+use hpr_formats::flight_log::{compare_ascent, fit_drag, value_at};
 
 use super::evidence::{coast_drag, satellite_apogee_gain_m, top_vertical_speed_m_s, CoastDrag};
 use super::log::read as read_log;
-use super::rocket::build;
+use super::rocket::{build, build_variant, Variant};
 use super::spec::{RocketSpec, Suite};
 use super::{fly, rocketpy_reference, team_drag, DragChoice, Setup};
+use hpr_engine::rocket::REGULAR_PAINT_ROUGHNESS_M;
 
 /// The same-inputs bound on the apogee, as a fraction of RocketPy's.
 pub const SAME_INPUTS_APOGEE_BOUND: f64 = 0.005;
@@ -71,6 +72,10 @@ pub struct RocketRow {
     pub own_top_vertical_speed_m_s: f64,
     /// The coast's drag measured by the log's accelerometer, with hpr's and the team's there.
     pub coast_rows: Vec<CoastRow>,
+    /// The own-drag apogee of each of [`VARIANTS`], m.
+    pub variant_apogees_m: Vec<f64>,
+    /// The own-drag top vertical speed of each of [`VARIANTS`], m/s.
+    pub variant_top_vertical_speeds_m_s: Vec<f64>,
 }
 
 /// One time of the coast: the accelerometer's C_D against hpr's own and the team's.
@@ -82,7 +87,54 @@ pub struct CoastRow {
     pub own_cd: f64,
     /// The team's.
     pub team_cd: f64,
+    /// The sine of hpr's flight-path angle at that time (its vertical speed over its airspeed):
+    /// the log's vertical speed over it is the airspeed along hpr's path.
+    pub path_sine: f64,
+    /// hpr's C_D0 and its terms at the Mach number along that path, in the day's air there.
+    pub on_path: hpr_engine::aero::drag::DragBreakdown,
+    /// The friction there with every surface hydraulically smooth (no roughness).
+    pub smooth_friction: f64,
+    /// Hoerner's base drag there on the reference area, from the smooth body's friction
+    /// ([`hoerner_base_cd`]).
+    pub hoerner_base: f64,
 }
+
+impl CoastRow {
+    /// The Mach number along hpr's path.
+    pub fn path_mach(&self) -> f64 {
+        self.measured.mach / self.path_sine
+    }
+
+    /// The accelerometer's C_D with the airspeed along hpr's path: the drag over ½ρv²A is
+    /// smaller by the square of the speed's ratio.
+    pub fn path_cd(&self) -> f64 {
+        self.measured.measured_cd * self.path_sine * self.path_sine
+    }
+
+    /// hpr's C_D0 on the path with a smooth surface's friction and Hoerner's base in place of
+    /// its own friction and base.
+    pub fn smooth_with_hoerner_base(&self) -> f64 {
+        let h = self.on_path;
+        h.total - h.friction - h.base + self.smooth_friction + self.hoerner_base
+    }
+}
+
+/// Hoerner's subsonic base drag of a body of revolution on its frontal area,
+/// `0.029 (d_base/d)³ / √C_Df`, with `C_Df` the forebody's friction drag on the same area: the
+/// thicker the boundary layer arriving at the base, the higher the base pressure (Hoerner,
+/// *Fluid-Dynamic Drag*, 1965, ch. 3, base drag of bodies). Incompressible: no Mach growth.
+pub fn hoerner_base_cd(base_to_body_diameter: f64, forebody_friction_cd: f64) -> f64 {
+    0.029 * base_to_body_diameter.powi(3) / forebody_friction_cd.sqrt()
+}
+
+/// Other designs of a suite rocket, to measure what each assumption moves: the finish and the
+/// nozzle's pressure thrust ([`Variant`]).
+pub const VARIANTS: [(&str, Variant); 4] = [
+    ("smooth paint (20 µm)", Variant { roughness_m: 20e-6, nozzle_exit: false, fins: true }),
+    ("hydraulically smooth", Variant { roughness_m: 0.0, nozzle_exit: false, fins: true }),
+    ("nozzle's pressure thrust", Variant { roughness_m: REGULAR_PAINT_ROUGHNESS_M, nozzle_exit: true, fins: true }),
+    ("smooth paint and the nozzle's thrust", Variant { roughness_m: 20e-6, nozzle_exit: true, fins: true }),
+];
 
 /// hpr's C_D0 and its terms at one Mach number, against the team's curve.
 #[derive(Debug, Clone, Copy)]
@@ -129,13 +181,38 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
     let (environment, _) = super::flight_inputs(spec, DragChoice::Own, Setup::Hpr)?;
     let coast_mass_kg = own.flight.column("mass_kg")?.last().copied().unwrap_or(f64::NAN);
     let reference_area_m2 = std::f64::consts::PI * spec.radius_m.powi(2);
+    let smooth = build_variant(spec, Variant { roughness_m: 0.0, ..Variant::default() })?;
+    let smooth_body = build_variant(spec, Variant { roughness_m: 0.0, fins: false, ..Variant::default() })?;
+    let base_radius_m = spec.transitions.last().map_or(spec.radius_m, |t| t.bottom_radius_m);
+    let series = |name: &str| -> Result<Vec<[f64; 2]>> {
+        Ok(own.flight.column("time_s")?.into_iter().zip(own.flight.column(name)?).map(|(t, v)| [t, v]).collect())
+    };
+    let (up, airspeed) = (series("velocity_up_m_s")?, series("airspeed_m_s")?);
     let mut coast_rows = Vec::new();
     for measured in coast_drag(spec, &environment, coast_mass_kg, reference_area_m2)? {
         let own_cd = rocket.drag_breakdown(measured.mach, false)?.total;
-        coast_rows.push(CoastRow { measured, own_cd, team_cd: table.cd0_at(measured.mach, false)? });
+        let t = measured.time_s;
+        let path_sine = value_at(&up, t) / value_at(&airspeed, t);
+        let air = environment.atmosphere().air(&hpr_api::AtmosphereContext { height_m: measured.height_m })?;
+        let mach = measured.mach / path_sine;
+        let speed_m_s = mach * air.speed_of_sound_m_s;
+        let on_path = rocket.drag_breakdown_in(mach, speed_m_s, &air, false)?;
+        let smooth_friction = smooth.drag_breakdown_in(mach, speed_m_s, &air, false)?.friction;
+        let body_friction = smooth_body.drag_breakdown_in(mach, speed_m_s, &air, false)?.friction;
+        let hoerner_base = hoerner_base_cd(base_radius_m / spec.radius_m, body_friction);
+        let team_cd = table.cd0_at(measured.mach, false)?;
+        coast_rows.push(CoastRow { measured, own_cd, team_cd, path_sine, on_path, smooth_friction, hoerner_base });
     }
-    let own_top_vertical_speed_m_s =
-        own.flight.column("velocity_up_m_s")?.into_iter().fold(f64::NEG_INFINITY, f64::max);
+    let top_up = |flight: &hpr_engine::flight::Flight| -> Result<f64> {
+        Ok(flight.column("velocity_up_m_s")?.into_iter().fold(f64::NEG_INFINITY, f64::max))
+    };
+    let own_top_vertical_speed_m_s = top_up(&own.flight)?;
+    let (mut variant_apogees_m, mut variant_top_vertical_speeds_m_s) = (Vec::new(), Vec::new());
+    for (_, variant) in VARIANTS {
+        let flown = fly(spec, &build_variant(spec, variant)?, DragChoice::Own, Setup::Hpr)?;
+        variant_apogees_m.push(flown.apogee_gain_m);
+        variant_top_vertical_speeds_m_s.push(top_up(&flown.flight)?);
+    }
     let mut margin_rocket = rocket.clone();
     margin_rocket.set_body_lift(false);
     Ok(RocketRow {
@@ -163,6 +240,8 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         log_top_vertical_speed_m_s: spec.log.as_ref().map(top_vertical_speed_m_s).transpose()?.flatten(),
         own_top_vertical_speed_m_s,
         coast_rows,
+        variant_apogees_m,
+        variant_top_vertical_speeds_m_s,
     })
 }
 
@@ -230,6 +309,7 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
     );
     barometric_and_satellite(&mut out, rows);
     boost_and_coast(&mut out, rows);
+    variants(&mut out, rows);
     let _ = writeln!(out, "## Against the logs\n");
     let _ = writeln!(out, "Times from ignition; the log's ignition is put where the log and the flight each first pass 10 m. The RMS is of hpr's altitude less the log's over the log's ascent. The fitted scale is `hpr_formats::flight_log::fit_drag`'s (`hpr compare DESIGN LOG --fit`): the factor on hpr's own C_D0 that makes the flight's altitude nearest the log's, with its uncertainty from the RMS's curvature (a lower bound: a log's errors are correlated in time).\n");
     let _ = writeln!(out, "| rocket | time to apogee, log (s) | hpr own (s) | hpr team (s) | top speed, hpr own (m/s) | hpr team (m/s) | RocketPy (m/s) | altitude RMS, own (m) | team (m) | own drag scale fitted to the log | RMS there (m) |");
@@ -363,19 +443,126 @@ fn boost_and_coast(out: &mut String, rows: &[RocketRow]) {
         );
     }
     let _ = writeln!(out, "\n### The coast's drag, from the accelerometer\n");
-    let _ = writeln!(out, "On the coast an accelerometer zeroed on the pad reads the drag over the mass less its pad reading g sin θ_rail, so C_D = m (−a − g sin θ_rail) / (½ ρ v² A_ref), with the mass hpr flies after burnout, ρ from the log's static pressure and the day's temperature, and the log's speed. That speed is vertical, below the airspeed on a leaning path, so the C_D is an upper bound (and the Mach number a lower one). hpr's C_D0 and the team's are at that Mach number, coasting.\n");
-    let _ =
-        writeln!(out, "| rocket | time (s) | Mach | C_D from the accelerometer (at most) | hpr's C_D0 | team's C_D |");
-    let _ = writeln!(out, "|---|---|---|---|---|---|");
+    let _ = writeln!(out, "On the coast an accelerometer zeroed on the pad reads the drag over the mass less its pad reading g sin θ_rail, so C_D = m (−a − g sin θ_rail) / (½ ρ v² A_ref), with the mass hpr flies after burnout, ρ from the log's static pressure and the day's temperature, and the log's speed. That speed is vertical, below the airspeed on a leaning path, so that C_D is an upper bound (and the Mach number a lower one); divided by the sine of hpr's own flight-path angle at that time (sin γ, hpr's vertical speed over its airspeed), the speed is the airspeed along hpr's path, and the C_D falls by sin² γ. hpr's C_D0 and its terms are at the Mach number along the path, coasting, in the day's air at the log's height; \"smooth\" is its friction with every surface hydraulically smooth (no roughness); Hoerner's base is 0.029 (d_base/d)³/√C_Df (Fluid-Dynamic Drag, 1965, ch. 3) with C_Df the smooth body's friction without its fins, and the last column is hpr's C_D0 with those two in place of its friction and base. The team's C_D is at the vertical speed's Mach number.\n");
+    let _ = writeln!(out, "| rocket | time (s) | Mach, vertical | C_D, vertical speed (at most) | sin γ, hpr | Mach on the path | C_D on the path | hpr's C_D0 | friction | friction, smooth | base | base, Hoerner | fin pressure | buttons | team's C_D | smooth, Hoerner's base |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         for c in &r.coast_rows {
-            let m = c.measured;
+            let (m, h) = (c.measured, c.on_path);
             let _ = writeln!(
                 out,
-                "| {} | {:.0} | {:.2} | {:.3} | {:.3} | {:.3} |",
-                r.name, m.time_s, m.mach, m.measured_cd, c.own_cd, c.team_cd
+                "| {} | {:.0} | {:.2} | {:.3} | {:.3} | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |",
+                r.name,
+                m.time_s,
+                m.mach,
+                m.measured_cd,
+                c.path_sine,
+                c.path_mach(),
+                c.path_cd(),
+                h.total,
+                h.friction,
+                c.smooth_friction,
+                h.base,
+                c.hoerner_base,
+                h.fin_pressure,
+                h.protrusions,
+                c.team_cd,
+                c.smooth_with_hoerner_base()
             );
         }
+        coast_summary(out, r);
+    }
+    let _ = writeln!(out);
+}
+
+/// One rocket's coast in a sentence: how far hpr's C_D0 is above the accelerometer's, and how
+/// much of it the roughness and the base are.
+fn coast_summary(out: &mut String, r: &RocketRow) {
+    if r.coast_rows.is_empty() {
+        return;
+    }
+    let range = |f: &dyn Fn(&CoastRow) -> f64| -> (f64, f64) {
+        r.coast_rows.iter().map(f).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
+    };
+    let mach = range(&|c| c.path_mach());
+    let measured = range(&|c| c.path_cd());
+    let own = range(&|c| c.on_path.total);
+    let excess = range(&|c| c.on_path.total - c.path_cd());
+    let roughness = range(&|c| c.on_path.friction - c.smooth_friction);
+    let base = range(&|c| c.on_path.base);
+    let above = r.coast_rows.iter().filter(|c| c.smooth_friction + c.on_path.base > c.path_cd()).count();
+    let rebuilt = range(&|c| c.smooth_with_hoerner_base() / c.path_cd() - 1.0);
+    let _ = writeln!(
+        out,
+        "\n{}: from Mach {:.2} to {:.2} along hpr's path the accelerometer's C_D is {:.3} to {:.3} and hpr's C_D0 {:.3} to {:.3}, higher by {:.3} to {:.3} ({:.0}% to {:.0}%). Of hpr's, the roughness of regular paint (its friction less a smooth surface's) is {:.3} to {:.3} and the base {:.3} to {:.3}; a smooth surface's friction and hpr's base alone exceed the measured C_D at {above} of the {} times. With a smooth surface and Hoerner's base, hpr's C_D0 is {:+.0}% to {:+.0}% of the measured one.",
+        r.name,
+        mach.0,
+        mach.1,
+        measured.0,
+        measured.1,
+        own.0,
+        own.1,
+        excess.0,
+        excess.1,
+        100.0 * range(&|c| c.on_path.total / c.path_cd() - 1.0).0,
+        100.0 * range(&|c| c.on_path.total / c.path_cd() - 1.0).1,
+        roughness.0,
+        roughness.1,
+        base.0,
+        base.1,
+        r.coast_rows.len(),
+        100.0 * rebuilt.0,
+        100.0 * rebuilt.1
+    );
+}
+
+/// What each of [`VARIANTS`] moves: the own-drag apogee errors and their mean, and the top
+/// vertical speed against the log's.
+fn variants(out: &mut String, rows: &[RocketRow]) {
+    let _ = writeln!(out, "## What the finish and the nozzle move\n");
+    let _ = writeln!(out, "hpr's own drag with each design assumption changed in turn: every surface smooth paint (20 µm, OpenRocket's \"smooth paint\") or hydraulically smooth in place of regular paint (60 µm), and the nozzle's pressure thrust (the thrust curve taken as measured at the standard sea-level pressure, gaining (p_test − p) A_exit in the air flown, the exit the notebook's nozzle radius; Bella Lui's, wider than its motor, is left out). Apogee errors against the measured apogees:\n");
+    let mut header = "| rocket | as flown |".to_string();
+    let mut rule = "|---|---|".to_string();
+    for (name, _) in VARIANTS {
+        header.push_str(&format!(" {name} |"));
+        rule.push_str("---|");
+    }
+    let _ = writeln!(out, "{header}\n{rule}");
+    for r in rows {
+        let mut line = format!("| {} | {:+.1}% |", r.name, error_pct(r.own_m, r.measured_m));
+        for apogee in &r.variant_apogees_m {
+            line.push_str(&format!(" {:+.1}% |", error_pct(*apogee, r.measured_m)));
+        }
+        let _ = writeln!(out, "{line}");
+    }
+    let mut line = format!("| **mean absolute error** | **{:.1}%** |", own_drag_error(rows).0);
+    for k in 0..VARIANTS.len() {
+        let (mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.variant_apogees_m[k], r.measured_m)));
+        line.push_str(&format!(" **{mae:.1}%** |"));
+    }
+    let _ = writeln!(out, "{line}\n");
+    let nozzle = VARIANTS.iter().position(|(_, v)| v.nozzle_exit && v.roughness_m == REGULAR_PAINT_ROUGHNESS_M);
+    let Some(k) = nozzle else { return };
+    let _ = writeln!(
+        out,
+        "The boost with and without the nozzle's pressure thrust, top vertical speed against the log's:\n"
+    );
+    let _ = writeln!(
+        out,
+        "| rocket | log (m/s) | as flown (m/s) | difference | with the nozzle's thrust (m/s) | difference |"
+    );
+    let _ = writeln!(out, "|---|---|---|---|---|---|");
+    for r in rows {
+        let Some(log) = r.log_top_vertical_speed_m_s else { continue };
+        let with = r.variant_top_vertical_speeds_m_s[k];
+        let _ = writeln!(
+            out,
+            "| {} | {log:.0} | {:.0} | {:+.1}% | {with:.0} | {:+.1}% |",
+            r.name,
+            r.own_top_vertical_speed_m_s,
+            error_pct(r.own_top_vertical_speed_m_s, log),
+            error_pct(with, log),
+        );
     }
     let _ = writeln!(out);
 }

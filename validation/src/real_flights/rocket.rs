@@ -36,8 +36,34 @@ fn airfoil_lift_slope_per_rad(fins: &FinSpec) -> Option<f64> {
     Some((b[1] - a[1]) / (b[0] - a[0]).to_radians())
 }
 
+/// What a design may be built with besides the suite's assumptions, to measure what each moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variant {
+    /// Every surface's roughness, m (the suite assumes OpenRocket's regular paint).
+    pub roughness_m: f64,
+    /// The motor's nozzle exit from the notebook, so the thrust gains what the air's lower
+    /// pressure adds ([`hpr_models::motor::ambient_pressure_thrust_n`]); the suite flies the
+    /// curves as measured.
+    pub nozzle_exit: bool,
+    /// With its fins (without, its friction is the body's alone).
+    pub fins: bool,
+}
+
+impl Default for Variant {
+    /// The suite's design: regular paint, the thrust curve as measured, the fins on.
+    fn default() -> Self {
+        Self { roughness_m: REGULAR_PAINT_ROUGHNESS_M, nozzle_exit: false, fins: true }
+    }
+}
+
 /// The rocket as hpr's design, its parts placed aft of the nose tip.
 pub fn build(spec: &RocketSpec) -> Result<Rocket> {
+    build_variant(spec, Variant::default())
+}
+
+/// The rocket as [`build`] makes it, with `variant`'s finish and nozzle.
+pub fn build_variant(spec: &RocketSpec, variant: Variant) -> Result<Rocket> {
+    let roughness_m = variant.roughness_m;
     let mut rocket = Rocket::new(&spec.name, 2.0 * spec.radius_m)?;
     let profile = match spec.nose.kind.as_str() {
         "tangent" => Profile::new(NoseShape::Ogive, Some(1.0))?,
@@ -52,7 +78,7 @@ pub fn build(spec: &RocketSpec) -> Result<Rocket> {
             wall_m: None,
             shoulder: None,
             material: massless(),
-            roughness_m: REGULAR_PAINT_ROUGHNESS_M,
+            roughness_m,
         }),
     ))?;
     // Tubes between the transitions; each tube remembered with its extent for the parts on it.
@@ -70,7 +96,7 @@ pub fn build(spec: &RocketSpec) -> Result<Rocket> {
                         outer_radius_m: outer,
                         wall_m: 0.002,
                         material: massless(),
-                        roughness_m: REGULAR_PAINT_ROUGHNESS_M,
+                        roughness_m,
                     }),
                 ))?;
                 tubes.push((index, from, to));
@@ -88,7 +114,7 @@ pub fn build(spec: &RocketSpec) -> Result<Rocket> {
                 aft_radius_m: t.bottom_radius_m,
                 wall_m: None,
                 material: massless(),
-                roughness_m: REGULAR_PAINT_ROUGHNESS_M,
+                roughness_m,
             }),
         ))?;
         cursor = t.top_m + t.length_m;
@@ -101,7 +127,7 @@ pub fn build(spec: &RocketSpec) -> Result<Rocket> {
         Some("airfoil") => CrossSection::Airfoil,
         _ => CrossSection::Rounded,
     };
-    rocket.add_component(attached(
+    let fin_set = attached(
         "fins",
         tube_at(fins.leading_edge_m),
         ComponentKind::FinSet(FinSet {
@@ -120,11 +146,14 @@ pub fn build(spec: &RocketSpec) -> Result<Rocket> {
             cross_section,
             cant_rad: 0.0,
             material: massless(),
-            roughness_m: REGULAR_PAINT_ROUGHNESS_M,
+            roughness_m,
             placement: at(fins.leading_edge_m),
             lift_slope_2d_per_rad: airfoil_lift_slope_per_rad(fins),
         }),
-    ))?;
+    );
+    if variant.fins {
+        rocket.add_component(fin_set)?;
+    }
     for (name, centre_m) in ["upper rail button", "lower rail button"].into_iter().zip(spec.rail_buttons_m) {
         let [diameter, height] = RAIL_BUTTON_M;
         rocket.add_component(attached(
@@ -138,7 +167,7 @@ pub fn build(spec: &RocketSpec) -> Result<Rocket> {
             }),
         ))?;
     }
-    let (motor, nozzle_m) = motor(spec)?;
+    let (motor, nozzle_m) = motor(spec, variant.nozzle_exit)?;
     let motor_radius = 0.5 * motor.diameter_m();
     let mount_length = motor.length_m().min(nozzle_m - spec.nose.length_m);
     let aft_tube = tube_at(nozzle_m - 1e-6);

@@ -4,7 +4,7 @@
 use std::sync::Arc;
 
 use hpr_api::{require_non_negative, HprError};
-use hpr_models::motor::ThrustCurveMotor;
+use hpr_models::motor::{ThrustCurveMotor, ThrustCurveSpec};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use serde::{Deserialize, Serialize};
@@ -23,8 +23,9 @@ struct MotorState {
 
 /// A rocket motor: its thrust curve and masses, and the ejection delay it is flown with.
 ///
-/// Make one with ``Motor.from_catalog``, ``Motor.from_file``, ``Motor.from_eng`` or
-/// ``Motor.from_rse``, and give it to a rocket with ``Rocket.set_motor``.
+/// Make one with ``Motor.from_catalog``, ``Motor.from_file``, ``Motor.from_eng``,
+/// ``Motor.from_rse`` or ``Motor.from_thrust_curve``, and give it to a rocket with
+/// ``Rocket.set_motor``.
 #[pyclass(name = "Motor", module = "hpr", frozen)]
 #[derive(Debug, Clone)]
 pub struct PyMotor {
@@ -168,6 +169,74 @@ impl PyMotor {
     #[pyo3(signature = (text, delay_s=None))]
     fn from_rse(text: &str, delay_s: Option<f64>) -> PyResult<Self> {
         Self::only(hpr_formats::rse::read(text, "<text>").py()?, "<text>", delay_s)
+    }
+
+    /// A motor from a thrust curve given as arrays, as a team's static fire or a solver gives
+    /// one: the thrust interpolated linearly between the points, the propellant burning in
+    /// proportion to the impulse (the book's Motors chapter, "The motor model").
+    ///
+    /// Args:
+    ///     times_s: the curve's times from ignition, s, increasing (a first time above 0 gets
+    ///         a ``(0 s, 0 N)`` point in front, as a RASP file implies).
+    ///     thrust_n: the thrust at each time, N, none negative.
+    ///     propellant_kg: the propellant's mass at ignition, kg (more than 0).
+    ///     dry_kg: the casing's and hardware's mass, kg (0 for a motor whose casing is weighed
+    ///         with the airframe).
+    ///     diameter_m: the casing's diameter, m.
+    ///     length_m: the casing's length, m.
+    ///     designation: the motor's name (``"custom"`` by default).
+    ///     manufacturer: who made it (``""`` by default).
+    ///     delay_s: the ejection delay, s, from burnout to the charge firing.
+    ///     nozzle_exit_diameter_m: the nozzle exit's diameter, m, when known: the thrust then
+    ///         gains (p_test − p) A_exit in air thinner than the standard sea-level pressure
+    ///         the curve is taken to be measured at.
+    ///
+    /// Raises:
+    ///     HprError: the arrays differ in length, a time does not increase, a thrust is
+    ///         negative or the curve delivers no impulse, or a size or mass is out of range.
+    #[staticmethod]
+    #[pyo3(signature = (times_s, thrust_n, *, propellant_kg, dry_kg, diameter_m, length_m, designation="custom", manufacturer="", delay_s=None, nozzle_exit_diameter_m=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn from_thrust_curve(
+        times_s: Vec<f64>,
+        thrust_n: Vec<f64>,
+        propellant_kg: f64,
+        dry_kg: f64,
+        diameter_m: f64,
+        length_m: f64,
+        designation: &str,
+        manufacturer: &str,
+        delay_s: Option<f64>,
+        nozzle_exit_diameter_m: Option<f64>,
+    ) -> PyResult<Self> {
+        if times_s.len() != thrust_n.len() {
+            return Err(HprError::invalid(format!(
+                "a thrust curve needs as many thrusts as times, got {} times and {} thrusts",
+                times_s.len(),
+                thrust_n.len()
+            )))
+            .py();
+        }
+        require_non_negative("a motor's dry_kg", dry_kg, "kg").py()?;
+        let spec = ThrustCurveSpec {
+            manufacturer: manufacturer.to_owned(),
+            designation: designation.to_owned(),
+            diameter_m,
+            length_m,
+            delays_s: Vec::new(),
+            propellant_mass_kg: propellant_kg,
+            total_mass_kg: propellant_kg + dry_kg,
+            points: times_s.into_iter().zip(thrust_n).map(|(t, f)| [t, f]).collect(),
+            source: Some("arrays (Motor.from_thrust_curve)".to_owned()),
+            nozzle_exit_diameter_m,
+        };
+        Self::new(ThrustCurveMotor::new(spec).py()?, delay_s)
+    }
+
+    /// The nozzle exit's diameter, m, when it was given (``None`` for a motor file's).
+    #[getter]
+    fn nozzle_exit_diameter_m(&self) -> Option<f64> {
+        self.model.spec().nozzle_exit_diameter_m
     }
 
     /// The same motor with another ejection delay.

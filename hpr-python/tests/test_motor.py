@@ -107,3 +107,66 @@ def test_the_arguments_have_the_pages_names():
     assert motor.delay_s == 4.0
     with pytest.raises(TypeError):
         hpr.Motor.from_eng(ENG, delay=4.0)
+
+
+def x10_from_arrays(**extra):
+    return hpr.Motor.from_thrust_curve(
+        numpy.array([0.1, 0.9, 1.0]),
+        [12.0, 8.0, 0.0],
+        propellant_kg=0.01,
+        dry_kg=0.02,
+        diameter_m=0.024,
+        length_m=0.070,
+        **extra,
+    )
+
+
+def test_from_thrust_curve_makes_the_motor_its_file_makes():
+    motor = x10_from_arrays(designation="X10", manufacturer="hpr", delay_s=3.0)
+    from_file = hpr.Motor.from_eng(ENG, delay_s=3.0)
+    for name in ["designation", "manufacturer", "diameter_m", "length_m", "propellant_mass_kg", "total_mass_kg"]:
+        assert getattr(motor, name) == pytest.approx(getattr(from_file, name), rel=1e-12), name
+    assert motor.total_impulse_ns == pytest.approx(9.0, rel=1e-12)
+    assert motor.burn_time_s == 1.0
+    assert motor.delay_s == 3.0
+    assert motor.nozzle_exit_diameter_m is None
+    times, thrusts = motor.thrust_curve()
+    assert list(times) == [0.0, 0.1, 0.9, 1.0]  # the (0 s, 0 N) point put in front
+    assert list(thrusts) == [0.0, 12.0, 8.0, 0.0]
+
+
+def test_a_motor_from_arrays_flies_as_its_file_and_gains_with_a_nozzle_exit():
+    from conftest import first_rocket
+
+    site = hpr.Environment(32.99, -106.97, 1400.0)
+    h54 = hpr.Motor.from_catalog("H54", delay_s=10.0)
+    times, thrusts = h54.thrust_curve()
+    dry_kg = h54.total_mass_kg - h54.propellant_mass_kg
+    size = {"propellant_kg": h54.propellant_mass_kg, "dry_kg": dry_kg, "diameter_m": h54.diameter_m}
+    apogees = []
+    for exit_m in [None, 0.02]:
+        motor = hpr.Motor.from_thrust_curve(
+            times, thrusts, length_m=h54.length_m, delay_s=10.0, nozzle_exit_diameter_m=exit_m, **size
+        )
+        rocket = first_rocket()
+        rocket.set_motor(motor)
+        apogees.append(hpr.Flight(rocket, site, 1.8).apogee_m)
+    rocket = first_rocket()
+    assert apogees[0] == hpr.Flight(rocket, site, 1.8).apogee_m
+    # At 1.4 km and above the exit gains over 15 kPa × 3.1 cm²: the flight climbs higher.
+    assert apogees[1] > apogees[0] + 5.0
+
+
+def test_from_thrust_curve_refuses_bad_arrays_and_says_why():
+    with pytest.raises(hpr.HprError, match="as many thrusts as times, got 3 times and 2 thrusts"):
+        hpr.Motor.from_thrust_curve(
+            [0.1, 0.9, 1.0], [12.0, 8.0], propellant_kg=0.01, dry_kg=0.02, diameter_m=0.024, length_m=0.07
+        )
+    with pytest.raises(hpr.HprError, match="at most its casing's diameter, 0.024 m, got 0.03 m"):
+        x10_from_arrays(nozzle_exit_diameter_m=0.03)
+    with pytest.raises(hpr.HprError, match="dry_kg"):
+        hpr.Motor.from_thrust_curve(
+            [0.1, 1.0], [10.0, 0.0], propellant_kg=0.01, dry_kg=-0.1, diameter_m=0.024, length_m=0.07
+        )
+    with pytest.raises(TypeError):
+        hpr.Motor.from_thrust_curve([0.1, 1.0], [10.0, 0.0], 0.01, 0.02, 0.024, 0.07)

@@ -70,6 +70,22 @@ class Motor:
     def from_eng(text: str, delay_s: float | None = None) -> Motor: ...
     @staticmethod
     def from_rse(text: str, delay_s: float | None = None) -> Motor: ...
+    @staticmethod
+    def from_thrust_curve(
+        times_s: Sequence[float] | numpy.typing.NDArray[numpy.float64],
+        thrust_n: Sequence[float] | numpy.typing.NDArray[numpy.float64],
+        *,
+        propellant_kg: float,
+        dry_kg: float,
+        diameter_m: float,
+        length_m: float,
+        designation: str = "custom",
+        manufacturer: str = "",
+        delay_s: float | None = None,
+        nozzle_exit_diameter_m: float | None = None,
+    ) -> Motor: ...
+    @property
+    def nozzle_exit_diameter_m(self) -> float | None: ...
     def with_delay(self, delay_s: float | None) -> Motor: ...
     @property
     def designation(self) -> str: ...

@@ -124,7 +124,8 @@ def x10_from_arrays(**extra):
 def test_from_thrust_curve_makes_the_motor_its_file_makes():
     motor = x10_from_arrays(designation="X10", manufacturer="hpr", delay_s=3.0)
     from_file = hpr.Motor.from_eng(ENG, delay_s=3.0)
-    for name in ["designation", "manufacturer", "diameter_m", "length_m", "propellant_mass_kg", "total_mass_kg"]:
+    assert (motor.designation, motor.manufacturer) == (from_file.designation, from_file.manufacturer)
+    for name in ["diameter_m", "length_m", "propellant_mass_kg", "total_mass_kg"]:
         assert getattr(motor, name) == pytest.approx(getattr(from_file, name), rel=1e-12), name
     assert motor.total_impulse_ns == pytest.approx(9.0, rel=1e-12)
     assert motor.burn_time_s == 1.0

@@ -5,9 +5,7 @@
 
 use hpr_api::HprError;
 use hpr_engine::flight::{Body, EventKind, Flight};
-use hpr_engine::rocket::{
-    Beside, Ignition, IgnitionEvent, MotorTubeOptions, Rocket, Separation, SeparationEvent, TubeOptions,
-};
+use hpr_engine::rocket::{Beside, Ignition, IgnitionEvent, Rocket, Separation, SeparationEvent, TubeOptions};
 use hpr_formats::example;
 
 fn fly(rocket: &Rocket) -> hpr_api::Result<Flight> {
@@ -207,17 +205,8 @@ fn with_boosters(radial_m: f64, count: u32) -> Rocket {
     rocket.add_beside_stage("boosters", beside).unwrap();
     let tube = TubeOptions { diameter_m: Some(0.038), name: Some("booster tube".into()) };
     rocket.add_tube(0.4, 0.001, "kraft_phenolic", tube).unwrap();
-    rocket
-        .add_motor_tube(
-            0.2,
-            0.029,
-            0.001,
-            "kraft_phenolic",
-            MotorTubeOptions { overhang_m: 0.005, ..Default::default() },
-        )
-        .unwrap();
-    let h54 = hpr_formats::catalog::find_motor("H54").unwrap();
-    rocket.set_motor(hpr_engine::motor::Motor::new(std::sync::Arc::new(h54), None).unwrap()).unwrap();
+    example::add_motor_mount(&mut rocket).unwrap();
+    rocket.set_motor(example::h54(None).unwrap()).unwrap();
     rocket
 }
 

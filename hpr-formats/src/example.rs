@@ -74,7 +74,7 @@ pub fn rocket() -> Result<Rocket> {
 }
 
 /// The 29 mm motor tube both of the example's stages carry, 5 mm out of the aft end.
-fn add_motor_mount(rocket: &mut Rocket) -> Result<usize> {
+pub fn add_motor_mount(rocket: &mut Rocket) -> Result<usize> {
     rocket.add_motor_tube(
         0.2,
         0.029,
@@ -85,7 +85,7 @@ fn add_motor_mount(rocket: &mut Rocket) -> Result<usize> {
 }
 
 /// The bundled catalogue's H54, with an ejection delay or none.
-fn h54(delay_s: Option<f64>) -> Result<Motor> {
+pub fn h54(delay_s: Option<f64>) -> Result<Motor> {
     Ok(Motor::new(Arc::new(crate::catalog::find_motor("H54")?), delay_s)?.with_catalog_name("H54"))
 }
 

@@ -22,6 +22,17 @@ impl MassElement {
     pub const ZERO: MassElement =
         MassElement { mass_kg: 0.0, cg_m: 0.0, inertia_axial_kg_m2: 0.0, inertia_transverse_kg_m2: 0.0 };
 
+    /// `n` of this element at one place (copies on one axis): mass and inertias `n` times, the
+    /// centre where it was.
+    pub fn times(self, n: f64) -> Self {
+        Self {
+            mass_kg: n * self.mass_kg,
+            cg_m: self.cg_m,
+            inertia_axial_kg_m2: n * self.inertia_axial_kg_m2,
+            inertia_transverse_kg_m2: n * self.inertia_transverse_kg_m2,
+        }
+    }
+
     /// A point mass on the axis at `x_m`.
     pub fn point(mass_kg: f64, x_m: f64) -> Self {
         Self { mass_kg, cg_m: x_m, ..Self::ZERO }

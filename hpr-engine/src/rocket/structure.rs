@@ -99,14 +99,7 @@ fn own_mass(design: &Design, layout: &Layout, fins: &[FinSetAero], i: usize) -> 
                 t.outer_radius_m - t.wall_m,
                 t.material.density_kg_m3,
             );
-            let n = f64::from(t.count);
-            let all = MassElement {
-                mass_kg: n * one.mass_kg,
-                cg_m: one.cg_m,
-                inertia_axial_kg_m2: n * one.inertia_axial_kg_m2,
-                inertia_transverse_kg_m2: n * one.inertia_transverse_kg_m2,
-            };
-            off_axis(all, layout.body_radius_m[i] + t.outer_radius_m)
+            off_axis(one.times(f64::from(t.count)), layout.body_radius_m[i] + t.outer_radius_m)
         }
         ComponentKind::InnerTube(t) => {
             check_density(t.material.density_kg_m3)?;
@@ -217,14 +210,7 @@ pub(crate) fn structure_mass(design: &Design, layout: &Layout, fins: &[FinSetAer
     // A beside stage's parts weigh once in each copy, each copy's axis off the rocket's.
     for (i, element) in elements.iter_mut().enumerate() {
         if let Some(beside) = layout.beside[i] {
-            let n = f64::from(beside.count);
-            let copies = MassElement {
-                mass_kg: n * element.mass_kg,
-                cg_m: element.cg_m,
-                inertia_axial_kg_m2: n * element.inertia_axial_kg_m2,
-                inertia_transverse_kg_m2: n * element.inertia_transverse_kg_m2,
-            };
-            *element = off_axis(copies, beside.radial_m);
+            *element = off_axis(element.times(f64::from(beside.count)), beside.radial_m);
         }
     }
     // A body part that overrides its subcomponents stands for itself and all attached to it.

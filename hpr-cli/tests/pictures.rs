@@ -101,6 +101,35 @@ fn a_staged_flight_is_drawn_with_its_stages_and_maps_and_plots_every_body() {
 }
 
 #[test]
+fn a_staged_flights_export_holds_every_bodys_rows_each_named_from_the_pad() {
+    let design = Path::new(env!("CARGO_MANIFEST_DIR")).join("../validation/designs/two-stage-rocket.json");
+    let dir = folder("staged-export");
+    let csv = dir.join("flight.csv");
+    let output = hpr(&["sim", design.to_str().unwrap(), "--export", csv.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let recording = text(&csv);
+    let mut lines = recording.lines().skip(1);
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header[..2], ["body", "time_s"]);
+    // Each body's rows in one run, the top first, each from the pad (the same first row).
+    let mut runs: Vec<(String, f64, usize)> = Vec::new();
+    for line in lines {
+        let (body, rest) = line.split_once(',').unwrap();
+        let time: f64 = rest.split(',').next().unwrap().parse().unwrap();
+        match runs.last_mut() {
+            Some((name, _, count)) if name == body => *count += 1,
+            _ => runs.push((body.to_owned(), time, 1)),
+        }
+    }
+    let names: Vec<&str> = runs.iter().map(|(name, _, _)| name.as_str()).collect();
+    assert_eq!(names, ["sustainer", "booster"]);
+    assert!(runs.iter().all(|&(_, first_time, count)| first_time == runs[0].1 && count > 10), "{runs:?}");
+    let single = dir.join("single.csv");
+    assert!(hpr(&["sim", "--export", single.to_str().unwrap()]).status.success());
+    assert!(text(&single).lines().nth(1).unwrap().starts_with("time_s,"));
+}
+
+#[test]
 fn a_map_file_of_the_wrong_kind_is_refused_before_the_flight() {
     let output = hpr(&["sim", "--kml", "flight.txt"]);
     assert!(!output.status.success());

@@ -1,5 +1,6 @@
-//! What the pictures and exports share: writing a file a method was given, and a pandas
-//! DataFrame from named columns (pandas is optional; its absence is an ImportError saying so).
+//! What the pictures and exports share: writing a file a method was given, a picture in either
+//! backend, and a pandas DataFrame from named columns (pandas and matplotlib are optional; their
+//! absence is an ImportError saying so).
 
 use std::path::PathBuf;
 
@@ -21,6 +22,30 @@ pub fn text_to(path: Option<PathBuf>, text: String) -> PyResult<String> {
 /// Writes `text` to `path`.
 pub fn write_text(path: PathBuf, text: &str) -> PyResult<()> {
     std::fs::write(&path, text).map_err(|error| HprError::io(&path, &error)).py()
+}
+
+/// A picture in the backend asked for: `svg` (hpr's own SVG text, `svg()` draws it, written to
+/// `path` when given) or `matplotlib` (`hpr.plotting.{function}(subject, kind)`'s Figure, saved to
+/// `path` when given).
+pub fn picture(
+    subject: &Bound<'_, PyAny>,
+    backend: &str,
+    path: Option<PathBuf>,
+    (function, kind): (&str, &str),
+    svg: impl FnOnce() -> hpr_api::Result<String>,
+) -> PyResult<PyObject> {
+    let py = subject.py();
+    match backend {
+        "svg" => Ok(text_to(path, svg().py()?)?.into_pyobject(py)?.into_any().unbind()),
+        "matplotlib" => {
+            let figure = py.import("hpr.plotting")?.getattr(function)?.call1((subject, kind))?;
+            if let Some(path) = path {
+                figure.call_method1("savefig", (path,))?;
+            }
+            Ok(figure.unbind())
+        }
+        other => Err(HprError::invalid(format!("a plot's backend is svg or matplotlib, got `{other}`"))).py(),
+    }
 }
 
 /// A pandas DataFrame of `columns`, in their order.

@@ -8,7 +8,7 @@ use hpr_engine::flight::{Flight, FlightOptions, JetDamping, MomentReference, Rai
 use hpr_formats::flight_log::compare;
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple};
+use pyo3::types::{PyDict, PyList, PyTuple};
 
 use std::path::PathBuf;
 
@@ -21,7 +21,7 @@ use crate::callables::{Failure, PyDrag};
 use crate::drag_table::PyDragTable;
 use crate::environment::PyEnvironment;
 use crate::errors::{hpr_error, IntoPyResult};
-use crate::exports::{data_frame, text_to, write_text};
+use crate::exports::{data_frame, picture, write_text};
 use crate::flight_log::{comparison_dict, PyFlightLog};
 use crate::json_value::serialized_to_python;
 use crate::pickling::reduce_to;
@@ -290,21 +290,8 @@ impl PyFlight {
     ///     ImportError: ``backend="matplotlib"`` without matplotlib installed.
     #[pyo3(signature = (kind="altitude_speed", path=None, backend="svg"))]
     fn plot(slf: &Bound<'_, Self>, kind: &str, path: Option<PathBuf>, backend: &str) -> PyResult<PyObject> {
-        let py = slf.py();
         let parsed: FlightPlot = kind.parse().py()?;
-        match backend {
-            "svg" => {
-                Ok(text_to(path, plot_flight(&slf.get().inner, parsed).py()?)?.into_pyobject(py)?.into_any().unbind())
-            }
-            "matplotlib" => {
-                let figure = py.import("hpr.plotting")?.getattr("flight_figure")?.call1((slf, parsed.name()))?;
-                if let Some(path) = path {
-                    figure.call_method1("savefig", (path,))?;
-                }
-                Ok(figure.unbind())
-            }
-            other => Err(HprError::invalid(format!("a plot's backend is svg or matplotlib, got `{other}`"))).py(),
-        }
+        picture(slf.as_any(), backend, path, ("flight_figure", parsed.name()), || plot_flight(&slf.get().inner, parsed))
     }
 
     /// Writes the flight's path (longitude, latitude, altitude above sea level) and its events
@@ -340,14 +327,20 @@ impl PyFlight {
     }
 
     /// The recording as a pandas DataFrame, a column each (named with its unit, as
-    /// ``columns``); needs pandas.
+    /// ``columns``); a staged flight's every body's rows, the stack's top first, with a first
+    /// column ``body`` naming whose row it is. Needs pandas.
     fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let recording = self.inner.recording();
-        let columns = COLUMNS
-            .iter()
-            .enumerate()
-            .map(|(i, c)| Ok((c.name.to_owned(), read_only_array(py, recording.column_values(i))?.into_any())))
-            .collect::<PyResult<Vec<_>>>()?;
+        let bodies = self.inner.body_recordings();
+        let mut columns = Vec::new();
+        if bodies[0].0.is_some() {
+            let names: Vec<&str> =
+                bodies.iter().flat_map(|(body, recording)| vec![body.unwrap_or_default(); recording.len()]).collect();
+            columns.push(("body".to_owned(), PyList::new(py, names)?.into_any()));
+        }
+        for (i, column) in COLUMNS.iter().enumerate() {
+            let values = bodies.iter().flat_map(|(_, recording)| recording.column_values(i)).collect();
+            columns.push((column.name.to_owned(), read_only_array(py, values)?.into_any()));
+        }
         data_frame(py, columns)
     }
 

@@ -2,6 +2,7 @@
 
 use hpr_api::HprError;
 use hpr_engine::flight::FlightOptions;
+use hpr_engine::monte_carlo::statistics::landings_by_body;
 use hpr_engine::monte_carlo::{Dispersion, MonteCarlo, MonteCarloOptions};
 use numpy::PyArray1;
 use pyo3::exceptions::{PyImportError, PyKeyError};
@@ -19,7 +20,7 @@ use crate::callables::Failure;
 use crate::drag_table::PyDragTable;
 use crate::environment::PyEnvironment;
 use crate::errors::IntoPyResult;
-use crate::exports::{data_frame, text_to, write_text};
+use crate::exports::{data_frame, picture, write_text};
 use crate::flight::drag_override;
 use crate::json_value::serialized_to_python;
 use crate::rocket::PyRocket;
@@ -219,6 +220,39 @@ impl PyMonteCarlo {
         serialized_to_python(py, &self.inner.landing_ellipses())
     }
 
+    /// Each body's landing ellipses in a staged run, the stack's top first: a list of
+    /// dictionaries with the body's name (``body``, as its ``{body}.landing_*`` columns write it)
+    /// and its ``ellipses`` (as ``landing_ellipses`` gives them, or None with fewer than three
+    /// landings). Empty for a rocket of one stage, whose ellipses are ``landing_ellipses``.
+    #[getter]
+    fn body_landing_ellipses(&self, py: Python<'_>) -> PyResult<PyObject> {
+        serialized_to_python(py, &self.inner.figures().body_landing_ellipses())
+    }
+
+    /// The landings body by body, as the landing map draws them: a list with a dictionary a
+    /// body (a staged run's each body in the stack's order, any other run's ``"rocket"``), each
+    /// with its ``body`` name, the ``flights`` that landed (their indices), read-only arrays of
+    /// their ``east_m``, ``north_m``, ``latitude_deg`` and ``longitude_deg``, and its
+    /// ``sigma_ellipses``: the 1, 2 and 3 standard-deviation ellipses (each a dictionary as in
+    /// ``landing_ellipses``, with the ``probability`` a bivariate normal puts inside), or None
+    /// with fewer than three landings. Failed flights, which did not land, are left out.
+    fn landings_by_body<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        landings_by_body(&self.inner)
+            .into_iter()
+            .map(|body| {
+                let dict = PyDict::new(py);
+                dict.set_item("body", &body.body)?;
+                dict.set_item("flights", body.flights)?;
+                dict.set_item("east_m", read_only_array(py, body.east_m)?)?;
+                dict.set_item("north_m", read_only_array(py, body.north_m)?)?;
+                dict.set_item("latitude_deg", read_only_array(py, body.latitude_deg)?)?;
+                dict.set_item("longitude_deg", read_only_array(py, body.longitude_deg)?)?;
+                dict.set_item("sigma_ellipses", serialized_to_python(py, &body.sigma_ellipses)?)?;
+                Ok(dict)
+            })
+            .collect()
+    }
+
     /// The apogee's spread: ``count``, ``mean``, ``sd`` and the ``p05``, ``p50`` and ``p95``
     /// points, m, over the flights that flew.
     #[getter]
@@ -266,11 +300,20 @@ impl PyMonteCarlo {
     ///
     /// Args:
     ///     kind: which picture (``"landing"`` by default).
-    ///     path: a file to write the SVG to.
-    #[pyo3(signature = (kind="landing", path=None))]
-    fn plot(&self, kind: &str, path: Option<PathBuf>) -> PyResult<String> {
-        let kind: MonteCarloPlot = kind.parse().py()?;
-        text_to(path, plot_monte_carlo(&self.inner, kind).py()?)
+    ///     path: a file to write it to (SVG; with matplotlib, any format ``savefig`` knows).
+    ///     backend: ``"svg"`` (the default) returns hpr's own SVG text; ``"matplotlib"`` draws
+    ///         the same picture with matplotlib (``pip install hpr-sim[plot]``) and returns its
+    ///         ``Figure`` (``hpr.plotting.monte_carlo_figure``).
+    ///
+    /// Raises:
+    ///     HprError: an unknown kind or backend.
+    ///     ImportError: ``backend="matplotlib"`` without matplotlib installed.
+    #[pyo3(signature = (kind="landing", path=None, backend="svg"))]
+    fn plot(slf: &Bound<'_, Self>, kind: &str, path: Option<PathBuf>, backend: &str) -> PyResult<PyObject> {
+        let parsed: MonteCarloPlot = kind.parse().py()?;
+        picture(slf.as_any(), backend, path, ("monte_carlo_figure", parsed.name()), || {
+            plot_monte_carlo(&slf.get().inner, parsed)
+        })
     }
 
     /// Writes the landings and their 1, 2 and 3 sigma ellipses as KML, for Google Earth.

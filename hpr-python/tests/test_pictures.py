@@ -280,3 +280,70 @@ def test_a_staged_runs_maps_put_each_bodys_landings_and_ellipses(tmp_path):
         sigmas = [f["properties"]["sigma"] for f in features
                   if f["geometry"]["type"] == "Polygon" and f["properties"]["body"] == body]
         assert sigmas == [1, 2, 3]
+
+
+def test_a_staged_flights_dataframe_holds_every_bodys_rows_named():
+    from test_stages import booster_rocket, fly
+
+    flight = fly(booster_rocket())
+    frame = flight.to_pandas()
+    assert list(frame.columns) == ["body"] + flight.columns
+    for body in flight.bodies:
+        rows = frame[frame["body"] == body["name"]]
+        assert rows["time_s"].tolist() == body["series"]["time_s"].tolist()
+        assert rows["height_above_ground_m"].tolist() == body["series"]["height_above_ground_m"].tolist()
+    assert len(frame) == sum(len(body["series"]["time_s"]) for body in flight.bodies)
+
+
+def staged_run():
+    from test_stages import booster_rocket
+
+    site = hpr.Environment(32.99, -106.97, 1400.0, wind_speed_m_s=5.0, wind_from_deg=270.0)
+    return hpr.MonteCarlo(booster_rocket(), site, 1.8, runs=8, seed=4, inclination_deg=85.0,
+                          heading_deg=270.0, wind_sd_fraction=0.3, wind_from_sd_deg=20.0)
+
+
+def test_a_staged_run_gives_each_bodys_landings_and_ellipses():
+    run = staged_run()
+    ellipses = run.body_landing_ellipses
+    assert [e["body"] for e in ellipses] == ["sustainer", "booster"]
+    assert ellipses[0]["ellipses"] == run.landing_ellipses
+    assert ellipses[1]["ellipses"] != run.landing_ellipses
+    landings = run.landings_by_body()
+    for body in landings:
+        east = run[f"{body['body']}.landing_east_m"]
+        assert body["east_m"].tolist() == [east[i] for i in body["flights"]]
+        assert [e["probability"] for e in body["sigma_ellipses"]] == pytest.approx(
+            [1 - math.exp(-k * k / 2) for k in (1, 2, 3)], rel=1e-12)
+    single = hpr.MonteCarlo(first_rocket(), hpr.Environment(32.99, -106.97, 1400.0), 1.8, runs=4,
+                            mass_sd_fraction=0.03)
+    assert single.body_landing_ellipses == []
+    assert [b["body"] for b in single.landings_by_body()] == ["rocket"]
+
+
+def test_matplotlib_draws_a_runs_landings_with_their_ellipses_and_its_apogees(run, tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Ellipse
+
+    path = tmp_path / "landing.png"
+    figure = run.plot("landing", path, backend="matplotlib")
+    assert path.read_bytes().startswith(b"\x89PNG")
+    axes = figure.axes[0]
+    points = [line for line in axes.lines if line.get_label().startswith("rocket:")][0]
+    assert points.get_xdata().tolist() == [e for e in run["landing_east_m"] if math.isfinite(e)]
+    drawn = [p for p in axes.patches if isinstance(p, Ellipse)]
+    sigma = run.landings_by_body()[0]["sigma_ellipses"]
+    assert len(drawn) == 3
+    for patch, ellipse in zip(drawn, sigma):
+        assert patch.center == (ellipse["center_east_m"], ellipse["center_north_m"])
+        assert patch.width == 2 * ellipse["semi_major_m"]
+    plt.close(figure)
+    figure = run.plot("apogee", backend="matplotlib")
+    bars = figure.axes[0].patches
+    assert sum(bar.get_height() for bar in bars) == run.flown
+    plt.close(figure)
+    with pytest.raises(hpr.HprError, match="a plot's backend is svg or matplotlib, got `png`"):
+        run.plot("apogee", backend="png")

@@ -33,7 +33,8 @@ pub struct SimArgs {
     /// Print the whole record (summary, events, flags, recording) as JSON.
     #[arg(long)]
     pub json: bool,
-    /// Write the recording to FILE.csv or FILE.parquet, or the whole record to FILE.json.
+    /// Write the recording to FILE.csv or FILE.parquet (a staged flight's every body, a column
+    /// `body` naming each row's), or the whole record to FILE.json.
     #[arg(long, value_name = "FILE")]
     pub export: Option<std::path::PathBuf>,
     /// Plots and maps of the flight.
@@ -115,25 +116,44 @@ fn timing(
     })
 }
 
-/// The recording as CSV: a comment line with hpr's version, the column names, then the rows.
+/// The recording as CSV: a comment line with hpr's version, the column names, then the rows; a
+/// staged flight's every body, a first column `body` naming whose row it is.
 pub fn recording_csv(flight: &Flight) -> String {
+    let bodies = flight.body_recordings();
+    let staged = bodies[0].0.is_some();
     let mut text = format!("# hpr {} flight recording\n", env!("CARGO_PKG_VERSION"));
-    let names: Vec<&str> = COLUMNS.iter().map(|c| c.name).collect();
+    let names: Vec<&str> = staged.then_some("body").into_iter().chain(COLUMNS.iter().map(|c| c.name)).collect();
     text.push_str(&names.join(","));
     text.push('\n');
-    for row in flight.recording().rows() {
-        let cells: Vec<String> =
-            row.0.iter().map(|v| if v.is_finite() { format!("{v}") } else { String::new() }).collect();
-        text.push_str(&cells.join(","));
-        text.push('\n');
+    for (body, recording) in bodies {
+        for row in recording.rows() {
+            let cells: Vec<String> = body
+                .map(str::to_owned)
+                .into_iter()
+                .chain(row.0.iter().map(|v| if v.is_finite() { format!("{v}") } else { String::new() }))
+                .collect();
+            text.push_str(&cells.join(","));
+            text.push('\n');
+        }
     }
     text
 }
 
-/// The recording's columns, as the CSV names them, for a Parquet file.
+/// The recording's columns, as the CSV names them (a staged flight's every body, as the CSV
+/// has them), for a Parquet file.
 fn recording_columns(flight: &Flight) -> Vec<(String, Values)> {
-    let recording = flight.recording();
-    COLUMNS.iter().enumerate().map(|(i, c)| (c.name.to_owned(), Values::Numbers(recording.column_values(i)))).collect()
+    let bodies = flight.body_recordings();
+    let mut columns = Vec::new();
+    if bodies[0].0.is_some() {
+        let names =
+            bodies.iter().flat_map(|(body, recording)| vec![body.unwrap_or_default().to_owned(); recording.len()]);
+        columns.push(("body".to_owned(), Values::Texts(names.collect())));
+    }
+    columns.extend(COLUMNS.iter().enumerate().map(|(i, c)| {
+        let values = bodies.iter().flat_map(|(_, recording)| recording.column_values(i)).collect();
+        (c.name.to_owned(), Values::Numbers(values))
+    }));
+    columns
 }
 
 fn export(flight: &Flight, path: &Path) -> Result<()> {

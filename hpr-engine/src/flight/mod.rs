@@ -277,6 +277,17 @@ impl Flight {
         &self.bodies
     }
 
+    /// Every recorded row's body in turn: a staged flight's each body with its name (the stack's
+    /// top first, then each stage in the order it dropped, each from the pad to its own ground
+    /// hit); any other flight's own recording, with no name. What the exports write.
+    pub fn body_recordings(&self) -> Vec<(Option<&str>, &Recording)> {
+        if self.bodies.is_empty() {
+            vec![(None, &self.recording)]
+        } else {
+            self.bodies.iter().map(|body| (Some(body.name.as_str()), &body.recording)).collect()
+        }
+    }
+
     /// Highest height of the centre of mass above the pad, m.
     pub fn apogee_m(&self) -> f64 {
         self.summary.apogee_m

@@ -1,11 +1,13 @@
-"""A flight's plots drawn with matplotlib, the same kinds ``Flight.plot`` draws as SVG:
-``Flight.plot(kind, backend="matplotlib")`` returns the ``matplotlib.figure.Figure`` this module
-makes. matplotlib is optional (``pip install hpr-sim[plot]``); without it this module's calls
-raise an ImportError that says so.
+"""A flight's plots and a Monte Carlo run's pictures drawn with matplotlib, the same kinds
+``Flight.plot`` and ``MonteCarlo.plot`` draw as SVG: ``plot(kind, backend="matplotlib")`` returns
+the ``matplotlib.figure.Figure`` this module makes. matplotlib is optional (``pip install
+hpr-sim[plot]``); without it this module's calls raise an ImportError that says so.
 
-Each figure draws every body a flight follows (the whole rocket, or for a staged flight each
-body's own line from the pad), with the events marked by dotted lines against time, from the
-flight's recorded columns only: nothing here computes a number of its own.
+Each flight figure draws every body a flight follows (the whole rocket, or for a staged flight
+each body's own line from the pad), with the events marked by dotted lines against time; a run's
+landing map draws each body's landings and its 1, 2 and 3 sigma ellipses. Everything drawn comes
+from the flight's recorded columns or the run's own figures: nothing here computes a number of
+its own.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import math
 from typing import Any
 
 KINDS = ("altitude_speed", "trajectory", "stability", "drag")
+RUN_KINDS = ("landing", "apogee")
 
 
 def _pyplot() -> Any:
@@ -109,4 +112,68 @@ def flight_figure(flight: Any, kind: str = "altitude_speed") -> Any:
     else:
         figure, axes = plt.subplots(figsize=(9, 5), layout="constrained")
         _drag(axes, flight)
+    return figure
+
+
+def _round_length(about: float) -> float:
+    """A scale bar's length: 1, 2 or 5 times a power of ten, at most ``about``."""
+    power = 10.0 ** math.floor(math.log10(about))
+    return next(f * power for f in (5.0, 2.0, 1.0) if f * power <= about) if about > 0 else 1.0
+
+
+def _landing_map(axes: Any, run: Any) -> None:
+    from matplotlib.patches import Ellipse
+
+    for index, body in enumerate(run.landings_by_body()):
+        colour = f"C{index}"
+        axes.plot(body["east_m"], body["north_m"], ".", color=colour,
+                  label=f"{body['body']}: {len(body['east_m'])} landings")
+        for k, ellipse in enumerate(body["sigma_ellipses"] or []):
+            # Bearing is clockwise from north; matplotlib's angle is anticlockwise from east.
+            axes.add_patch(Ellipse(
+                (ellipse["center_east_m"], ellipse["center_north_m"]), 2.0 * ellipse["semi_major_m"],
+                2.0 * ellipse["semi_minor_m"], angle=90.0 - ellipse["major_axis_bearing_deg"], fill=False,
+                edgecolor=colour, alpha=1.0 - 0.25 * k, linewidth=1.5,
+                label=f"{body['body']}: {k + 1} sigma ({100.0 * ellipse['probability']:.1f}%)"))
+    axes.plot([0.0], [0.0], "k+", markersize=12, label="pad")
+    axes.set_aspect("equal", adjustable="datalim")
+    axes.autoscale_view()
+    axes.set(title=f"Landings of {run.runs} flights ({run.failed} failed, left out)",
+             xlabel="east of the pad, m", ylabel="north of the pad, m")
+    (x0, x1), (y0, y1) = axes.get_xlim(), axes.get_ylim()
+    bar_m = _round_length((x1 - x0) / 5.0)
+    bx, by = x0 + 0.05 * (x1 - x0), y0 + 0.05 * (y1 - y0)
+    axes.plot([bx, bx + bar_m], [by, by], "k-", linewidth=3)
+    axes.annotate(f"{bar_m:g} m", (bx + 0.5 * bar_m, by), textcoords="offset points", xytext=(0, 5), ha="center")
+    axes.annotate("N", xy=(0.95, 0.95), xytext=(0.95, 0.82), xycoords="axes fraction", ha="center",
+                  arrowprops=dict(arrowstyle="->", linewidth=1.5))
+    axes.legend(fontsize=8)
+
+
+def _apogee_histogram(axes: Any, run: Any) -> None:
+    apogees = [a for a in run["apogee_m"] if math.isfinite(a)]
+    spread = run.apogee_spread
+    # About the square root of the count of bins, 5 to 40 of them, as the SVG draws it.
+    bins = min(max(math.ceil(math.sqrt(len(apogees))), 5), 40)
+    axes.hist(apogees, bins=bins, color="tab:blue", edgecolor="white")
+    axes.set(title=f"Apogee of {len(apogees)} flights: mean {spread['mean']:.1f} m, sd {spread['sd']:.1f} m "
+                   f"({run.failed} failed, left out)", xlabel="apogee above the pad, m", ylabel="flights")
+
+
+def monte_carlo_figure(run: Any, kind: str = "landing") -> Any:
+    """The figure of one of ``run``'s pictures (one of ``RUN_KINDS``), drawn with matplotlib.
+
+    Raises:
+        ValueError: an unknown kind, with the kinds named.
+        ImportError: matplotlib is not installed.
+    """
+    if kind not in RUN_KINDS:
+        raise ValueError(f"a run's picture is one of {', '.join(RUN_KINDS)}, got `{kind}`")
+    plt = _pyplot()
+    if kind == "landing":
+        figure, axes = plt.subplots(figsize=(8, 8), layout="constrained")
+        _landing_map(axes, run)
+    else:
+        figure, axes = plt.subplots(figsize=(9, 5), layout="constrained")
+        _apogee_histogram(axes, run)
     return figure

@@ -172,6 +172,7 @@ fn a_monte_carlo_of_a_staged_rocket_flies_every_input_scattered() {
         inclination_sd_deg: 1.0,
         heading_sd_deg: 5.0,
         deployment_lag_sd_s: 0.2,
+        ignition_delay_sd_s: 0.3,
     };
     let options = MonteCarloOptions { runs: 6, seed: 14, dispersion, flight: example::flight_options() };
     let rocket = example::two_stage_rocket().unwrap();
@@ -182,6 +183,10 @@ fn a_monte_carlo_of_a_staged_rocket_flies_every_input_scattered() {
     let apogees = run.column("apogee_m").unwrap();
     assert!(apogees.iter().all(|a| (a / nominal - 1.0).abs() < 0.25), "{apogees:?} about {nominal}");
     assert!(apogees.windows(2).any(|w| w[0] != w[1]));
+    // The sustainer's H54, lit at the booster's burnout, has its ignition delay drawn.
+    let delays = run.column("motor_1_ignition_delay_s").unwrap();
+    assert!(delays.iter().all(|d| d.abs() < 5.0 * 0.3) && delays.windows(2).any(|w| w[0] != w[1]), "{delays:?}");
+    assert!(run.column("motor_2_ignition_delay_s").is_none(), "the booster's motor lights at launch");
 }
 
 #[test]
@@ -271,4 +276,50 @@ fn beside_stages_that_cannot_fly_are_refused_naming_the_stage() {
         refused(&two),
         "stage `boosters`, beside the stack, separates at 3.500 s while stage `booster` below it is still on; hpr flies a beside stage's separation once the stages after it have dropped away"
     );
+}
+
+#[test]
+fn a_dropped_stage_flies_nose_first_while_stable_and_tumbles_once_it_turns_over_when_not() {
+    let column = |sample: &hpr_engine::flight::Sample, name: &str| sample.get(name).unwrap();
+    // The boosters have no fins: alone, their open fronts lift ahead of their centres of mass,
+    // and they turn over and tumble soon after they drop.
+    let flight = fly(&with_boosters(0.05, 2)).unwrap();
+    let [_, boosters] = flight.bodies() else { panic!("two bodies, got {}", flight.bodies().len()) };
+    let dropped = event(boosters, EventKind::Separation);
+    assert!(column(&dropped.sample, "static_margin_cal") < 0.0, "{:?}", dropped.sample);
+    let tumble = event(boosters, EventKind::Tumble);
+    assert!(tumble.time_s > dropped.time_s && tumble.time_s < dropped.time_s + 2.0, "{}", tumble.time_s);
+    let alpha_deg = column(&tumble.sample, "angle_of_attack_rad").to_degrees();
+    assert!((alpha_deg - 17.0).abs() < 0.5, "{alpha_deg}");
+    // So is the example's booster, its three small fins too close to its CG.
+    let flight = fly(&example::two_stage_rocket().unwrap()).unwrap();
+    let [_, booster] = flight.bodies() else { panic!("two bodies, got {}", flight.bodies().len()) };
+    assert!(column(&event(booster, EventKind::Separation).sample, "static_margin_cal") < 0.0);
+    assert!(booster.events.iter().any(|e| e.kind == EventKind::Tumble));
+    // On four fins twice as wide it is stable alone: it flies on nose first in 6-DOF (its
+    // attitude turns with its path) and never tumbles.
+    let flight = fly(&with_booster_fins(4, 0.12)).unwrap();
+    let [_, booster] = flight.bodies() else { panic!("two bodies, got {}", flight.bodies().len()) };
+    let dropped = event(booster, EventKind::Separation);
+    assert!(column(&dropped.sample, "static_margin_cal") > 0.0, "{:?}", dropped.sample);
+    assert!(booster.events.iter().all(|e| e.kind != EventKind::Tumble));
+    let apogee = event(booster, EventKind::Apogee);
+    assert!(column(&apogee.sample, "pitch_deg") < column(&dropped.sample, "pitch_deg") - 10.0);
+}
+
+/// The two-stage example rocket with its booster's fins `count` of them, each `span_m` wide.
+fn with_booster_fins(count: u32, span_m: f64) -> Rocket {
+    use hpr_engine::rocket::{CrossSection, FinOptions};
+    let mut rocket = example::rocket().unwrap();
+    rocket.set_ignition(0, Ignition { event: IgnitionEvent::BurnoutBelow, delay_s: 0.0 }).unwrap();
+    rocket.add_stage("booster").unwrap();
+    rocket.add_tube(example::BOOSTER_TUBE_M, 0.00115, "kraft_phenolic", TubeOptions::default()).unwrap();
+    example::add_motor_mount(&mut rocket).unwrap();
+    let fins = FinOptions {
+        cross_section: CrossSection::Rounded,
+        ..FinOptions::trapezoidal(0.12, 0.05, span_m, 0.06, 0.003175, "birch_plywood")
+    };
+    rocket.add_fins(count, fins).unwrap();
+    rocket.set_motor(example::h54(None).unwrap()).unwrap();
+    rocket
 }

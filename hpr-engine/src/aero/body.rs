@@ -106,6 +106,20 @@ impl BodySection {
         self.x_fore_m + (self.length_m * a_aft - volume_m3) / (a_aft - a_fore)
     }
 
+    /// Barrowman's slope and centre of pressure (per rad, m aft of the nose tip) of a part that
+    /// begins the body with a flat front, as a stage flown alone after it dropped away begins
+    /// with its open tube: the front face is the limit of a nose of no length, so the area
+    /// grows from zero there, C_Nα = 2A_aft/A_ref, and the centre of pressure is the part's
+    /// formula with A_fore = 0, x = (L·A_aft − V)/A_aft (the front face itself for a tube).
+    /// Slender-body theory puts a normal force wherever the area grows (Physics reference §4.1).
+    pub fn blunt_front_lift(&self, volume_m3: f64, reference_area_m2: f64) -> (f64, f64) {
+        let a_aft = std::f64::consts::PI * self.r_aft_m.powi(2);
+        if a_aft <= 0.0 {
+            return (0.0, self.x_fore_m);
+        }
+        (2.0 * a_aft / reference_area_m2, self.x_fore_m + (self.length_m * a_aft - volume_m3) / a_aft)
+    }
+
     /// The slope of the outline where the part meets the next one aft (rad, positive when it
     /// widens aft), from the last interval.
     pub fn aft_slope_rad(&self) -> f64 {

@@ -6,10 +6,11 @@
 //! K, body rates ω) hands each body its own: its centre of mass x aft of the stack's nose tip is
 //! at p + K(0, 0, x_cg − x), moving at v + K(ω × (0, 0, x_cg − x)), with the same attitude and
 //! rates. The stack above flies on in 6-DOF as the rocket of its own stages (its new aft end's
-//! base drag, only its fins); the body that drops tumbles as a point mass under the drag area
-//! of OpenRocket's tumbling model ([`crate::rocket::Rocket::tumbling_drag_area_m2`]) until its
-//! own parachutes open; before its apogee it coasts nose first under its own zero-lift drag, as
-//! a stable body would (OpenRocket flies it in 6-DOF and tumbles it after apogee). Each body's
+//! base drag, only its fins); the body that drops flies in 6-DOF too, with its own mass and
+//! aerodynamics (its open front lifts as a nose of no length: a booster with small fins is
+//! unstable alone), and when it is statically unstable it tumbles once it turns past the
+//! tumbling angle, a point mass from then on under the drag area of OpenRocket's tumbling model
+//! ([`crate::rocket::Rocket::tumbling_drag_area_m2`]) until its own parachutes open. Each body's
 //! recording, events and summary run from the pad: the stack's part, then its own (the
 //! summary's extremes over every step and event of both parts, never over the rows).
 

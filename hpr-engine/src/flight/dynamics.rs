@@ -15,10 +15,11 @@
 //!   changes (İ by a central difference of the mass properties). How strong the jet damping is
 //!   can be set ([`JetDamping`]). Valid while the aerodynamics are (subsonic to low supersonic
 //!   Barrowman; α below ~10°).
-//! - **A dropped stage** ([`Dynamics::descent_acceleration`], the book's Stages chapter): a
-//!   point mass with the attitude frozen, under its own zero-lift drag C_D0·A until its apogee,
-//!   then under OpenRocket's tumbling drag area (Niskanen's technical documentation §3.5) until
-//!   a canopy of its own opens.
+//! - **A dropped stage** (the book's Stages chapter): free flight as above with its own
+//!   aerodynamics while it flies nose first; once it tumbles (statically unstable and past the
+//!   tumbling angle, [`super::run`]) a point mass with the attitude frozen under OpenRocket's
+//!   tumbling drag area (Niskanen's technical documentation §3.5,
+//!   [`Dynamics::descent_acceleration`]) until a canopy of its own opens.
 //! - **Descent under canopy** ([`Dynamics::descent_acceleration`]): a point mass with the
 //!   attitude frozen, drag −½ρ(Σ C_D S)|v − w|(v − w) of every open canopy; added air mass is
 //!   left out, so the canopy opens faster than RocketPy's; the steady descent rate is the same.
@@ -208,9 +209,6 @@ pub struct Dynamics<'a> {
     pub open_canopies: Vec<(usize, f64)>,
     /// A dropped stage's drag area while it tumbles with no canopy open, m² (0 for any other).
     pub tumbling_drag_area_m2: f64,
-    /// A dropped stage before its apogee: it coasts up nose first under its own zero-lift drag
-    /// (as a stable body would) and tumbles only once it turns over.
-    pub coasting_nose_first: bool,
     /// How the descent under canopy is flown.
     pub descent_model: DescentModel,
     /// The thrust corrected for the air's pressure ([`super::FlightOptions::ambient_pressure_thrust`]).
@@ -274,7 +272,6 @@ impl<'a> Dynamics<'a> {
             phase: Phase::Rail,
             open_canopies: Vec::with_capacity(airframe.parachutes().len()),
             tumbling_drag_area_m2: 0.0,
-            coasting_nose_first: false,
             descent_model: DescentModel::Integrated,
             ambient_pressure_thrust: true,
             at_terminal_velocity: false,
@@ -295,6 +292,17 @@ impl<'a> Dynamics<'a> {
             ground_elevation_m: elevation_m,
         })?;
         Ok((air, wind))
+    }
+
+    /// The wind at a height above the pad (ENU, m/s), asked of the environment alone (no
+    /// model patch is made or moved).
+    pub fn wind_enu_m_s(&self, time_s: f64, height_above_pad_m: f64) -> Result<Vector3> {
+        let elevation_m = self.environment.site().elevation_m;
+        self.environment.wind().velocity_enu_m_s(&WindContext {
+            time_s,
+            height_m: elevation_m + height_above_pad_m,
+            ground_elevation_m: elevation_m,
+        })
     }
 
     /// The zero-lift drag coefficient of the drag flown, rescaled to the reference area.
@@ -364,8 +372,9 @@ impl<'a> Dynamics<'a> {
             Phase::Descent => {
                 hold_attitude(dy);
                 let mut drag = self.descent_acceleration(time_s, &mut evaluation)?;
-                // A dropped body whose motor still burns (a booster's pods outlasting it) is
-                // pushed along its airflow, nose first, until a canopy of its own opens.
+                // A tumbling body whose motor still burns (a booster's pods outlasting it) is
+                // pushed along its airflow (its thrust's direction averaged over the tumble's
+                // turns), until a canopy of its own opens.
                 if self.open_canopies.is_empty() && mass.mass_flow_kg_s > 0.0 && airspeed > 0.0 {
                     let thrust = match thrust_if_burning {
                         Some(thrust) => thrust,
@@ -490,7 +499,6 @@ impl<'a> Dynamics<'a> {
             || self.descent_model != DescentModel::Terminal
             || self.phase != Phase::Descent
             || self.open_canopies.is_empty()
-            || self.coasting_nose_first
         {
             return false;
         }
@@ -575,20 +583,10 @@ impl<'a> Dynamics<'a> {
     /// Under canopy: the acceleration of every open canopy's drag, −½ρ(Σ C_D S)|v − w|(v − w)/m
     /// (ENU, m/s², without gravity and Coriolis).
     fn descent_acceleration(&mut self, time_s: f64, evaluation: &mut Evaluation) -> Result<Vector3> {
-        // A dropped stage's own drag counts only until a canopy opens, as OpenRocket's descent
+        // A tumbling stage's own drag counts only until a canopy opens, as OpenRocket's descent
         // under canopy leaves the body's drag out; any other body's is 0 here.
         let drag_area_m2 = if !self.open_canopies.is_empty() {
             self.canopies_drag_area_m2(time_s, evaluation.mach, &evaluation.air)?
-        } else if self.coasting_nose_first {
-            let query = AeroQuery {
-                mach: evaluation.mach,
-                airspeed_m_s: evaluation.airspeed_m_s,
-                air: evaluation.air,
-                alpha_rad: 0.0,
-                thrusting: false,
-                time_s,
-            };
-            self.airframe.axial_drag_coefficient(self.cd0(&query)?, 0.0) * self.reference_area_m2
         } else {
             self.tumbling_drag_area_m2
         };

@@ -23,6 +23,8 @@ pub enum EventKind {
     Separation,
     /// The vertical velocity passes zero going down.
     Apogee,
+    /// A dropped stage, statically unstable, turns past the tumbling angle and tumbles.
+    Tumble,
     /// A parachute's charge fires.
     Trigger,
     /// A parachute is fully open.
@@ -41,6 +43,7 @@ impl EventKind {
             Self::Ignition => "ignition",
             Self::Separation => "separation",
             Self::Apogee => "apogee",
+            Self::Tumble => "tumble",
             Self::Trigger => "trigger",
             Self::Deployment => "deployment",
             Self::GroundHit => "ground_hit",

@@ -30,6 +30,11 @@ const EVENT_TOLERANCE_S: f64 = 1e-10;
 const ENDING_THRUST_NOTED_N: f64 = 1.0;
 /// The liftoff search's first scan step, s.
 const LIFTOFF_SCAN_S: f64 = 1e-3;
+/// A dropped stage that is statically unstable tumbles once its angle of attack passes this,
+/// rad: 17°, where the axial-drag factor of the Physics reference §5.3 peaks and the linear
+/// normal-force model has long stopped describing the body (the Stages chapter). It agrees
+/// with where OpenRocket's stored booster branches record their `tumble` events (17-18°).
+const TUMBLE_ALPHA_RAD: f64 = 17.0 * std::f64::consts::PI / 180.0;
 
 /// What a flight came to.
 pub struct Outcome {
@@ -72,7 +77,9 @@ pub struct Resume {
     pub burnout_s: Option<f64>,
     /// Each of the body's parachutes' state.
     pub canopies: Vec<CanopyState>,
-    /// Some: the body tumbles as a point mass with this drag area (m²) until a canopy opens.
+    /// Some for a dropped stage: it flies in 6-DOF with its own aerodynamics and, when it is
+    /// statically unstable, tumbles past [`TUMBLE_ALPHA_RAD`] as a point mass with this drag
+    /// area (m²) until a canopy opens.
     pub tumbling_drag_area_m2: Option<f64>,
     /// The event the body's flight begins with (a separation, with the stage's index).
     pub event: Option<(EventKind, Option<usize>)>,
@@ -116,6 +123,7 @@ enum Crossing {
     Apogee,
     Ground,
     Altitude(usize),
+    Tumble,
 }
 
 struct Run<'a> {
@@ -146,6 +154,11 @@ struct Run<'a> {
     /// Where it stopped at its stop time.
     end: Option<Resume>,
     elevation_m: f64,
+    /// A dropped stage unstable at its separation, flying nose first until it tumbles.
+    may_tumble: bool,
+    /// The wind at the start of the step being taken (ENU, m/s): the tumbling angle's
+    /// crossing is found in the flow through it.
+    step_wind_enu_m_s: Vector3,
 }
 
 /// Flies the airframe, keeping what `keep` says.
@@ -318,6 +331,8 @@ pub fn fly_from(
         ended: false,
         end: None,
         elevation_m: environment.site().elevation_m,
+        may_tumble: false,
+        step_wind_enu_m_s: Vector3::zeros(),
     };
     match start {
         None => {
@@ -398,6 +413,17 @@ fn non_negative(name: impl FnOnce() -> String, value: f64, unit: &str) -> Result
     } else {
         hpr_api::require_non_negative(&name(), value, unit)
     }
+}
+
+/// The angle between the body's axis and its flow through air moving at `wind` (ENU, m/s), rad.
+fn flow_angle_rad(y: &StateVector, wind: Vector3) -> f64 {
+    let axis = state::body_to_launch(&state::quaternion(y)).column(2).into_owned();
+    let flow = state::velocity(y) - wind;
+    let speed = flow.norm();
+    if speed <= 0.0 {
+        return 0.0;
+    }
+    (axis.dot(&flow) / speed).clamp(-1.0, 1.0).acos()
 }
 
 fn normalise(y: &mut StateVector) {
@@ -601,6 +627,13 @@ impl Run<'_> {
                     consider(find_crossing(step, -1.0, EVENT_TOLERANCE_S, |y| y[5]), Crossing::Apogee);
                 }
                 consider(find_crossing(step, -1.0, EVENT_TOLERANCE_S, |y| y[2]), Crossing::Ground);
+                if self.may_tumble && self.dynamics.phase == Phase::Free {
+                    let wind = self.step_wind_enu_m_s;
+                    consider(
+                        find_crossing(step, 1.0, EVENT_TOLERANCE_S, |y| flow_angle_rad(y, wind) - TUMBLE_ALPHA_RAD),
+                        Crossing::Tumble,
+                    );
+                }
                 for (index, parachute) in self.airframe.parachutes().iter().enumerate() {
                     if let (Trigger::Altitude { altitude_m }, Canopy::Waiting) =
                         (parachute.trigger, self.canopies[index])
@@ -632,11 +665,22 @@ impl Run<'_> {
             };
         }
         self.dynamics.tumbling_drag_area_m2 = resume.tumbling_drag_area_m2.unwrap_or(0.0);
-        self.dynamics.coasting_nose_first = resume.tumbling_drag_area_m2.is_some() && !resume.apogee_seen;
-        let point_mass = resume.tumbling_drag_area_m2.is_some() || !self.dynamics.open_canopies.is_empty();
-        self.dynamics.phase = if point_mass { Phase::Descent } else { Phase::Free };
+        let under_canopy = !self.dynamics.open_canopies.is_empty();
+        self.dynamics.phase = if under_canopy { Phase::Descent } else { Phase::Free };
         if let Some((kind, index)) = resume.event {
             self.push_event(kind, index, resume.time_s, y, None)?;
+        }
+        if resume.tumbling_drag_area_m2.is_some() && !under_canopy {
+            // A dropped stage unstable here (its pitching moment turns it away from the flow)
+            // tumbles once past the tumbling angle; at once, when it is past it already.
+            let (mut evaluation, _) = self.evaluate(resume.time_s, y)?;
+            self.dynamics.static_stability(resume.time_s, &mut evaluation)?;
+            if evaluation.pitch_moment_slope_per_rad > 0.0 {
+                self.may_tumble = true;
+                if angle_of_attack_rad(y, &evaluation) >= TUMBLE_ALPHA_RAD {
+                    self.tumble(resume.time_s, y, None)?;
+                }
+            }
         }
         self.handle_nodes(resume.time_s, y)?;
         Ok(())
@@ -670,6 +714,9 @@ impl Run<'_> {
                 )));
             }
             let next_node = self.nodes.next_after(t);
+            if self.may_tumble {
+                self.step_wind_enu_m_s = self.dynamics.wind_enu_m_s(t, y[2])?;
+            }
             let mut h_try = h.min(MAX_STEP_S);
             let reaches_node = t + h_try >= next_node;
             if reaches_node {
@@ -766,7 +813,6 @@ impl Run<'_> {
             }
             Crossing::Apogee => {
                 self.apogee_seen = true;
-                self.dynamics.coasting_nose_first = false;
                 self.push_event(EventKind::Apogee, None, t, y, Some(step))?;
                 let height_m = y[2];
                 for index in 0..self.canopies.len() {
@@ -786,12 +832,20 @@ impl Run<'_> {
                 }
             }
             Crossing::Altitude(index) => self.fire(index, t, y, Some(step))?,
+            Crossing::Tumble => self.tumble(t, y, Some(step))?,
             Crossing::Ground => {
                 self.push_event(EventKind::GroundHit, None, t, y, Some(step))?;
                 self.ended = true;
             }
         }
         Ok(())
+    }
+
+    /// A dropped stage starts to tumble: a point mass under its tumbling drag area from here.
+    fn tumble(&mut self, t: f64, y: &StateVector, reached_by: Option<&Step>) -> Result<()> {
+        self.may_tumble = false;
+        self.dynamics.phase = Phase::Descent;
+        self.push_event(EventKind::Tumble, None, t, y, reached_by)
     }
 
     fn fire(&mut self, index: usize, t: f64, y: &StateVector, reached_by: Option<&Step>) -> Result<()> {

@@ -83,6 +83,15 @@ impl Compiled {
                 integrals,
             });
         }
+        // A stage flown alone after it dropped away faces the flow with its open front, which
+        // lifts as a nose of no length would.
+        if let (Piece::Dropped, Some(first)) = (piece, bodies.first_mut()) {
+            if first.section.r_fore_m > 0.0 {
+                let (cn, cp) = first.section.blunt_front_lift(first.integrals.volume_m3, reference_area_m2);
+                first.cn_alpha_per_rad = cn;
+                first.cp_m = cp;
+            }
+        }
         let side_bodies: Vec<CompiledBody> = layout
             .side_sections
             .iter()

@@ -311,16 +311,20 @@ pub fn write_markdown(results: &[FileResult], folders: &[String], command: &str)
 fn write_bodies(out: &mut String, results: &[FileResult]) {
     let mut lines = Vec::new();
     let (mut sustainers, mut within_5pc) = (0, 0);
+    // The dropped bodies' apogee differences, in percent.
+    let mut dropped = Vec::new();
     for file in results {
         for row in &file.rows {
             let Outcome::Compared(c) = &row.outcome else { continue };
             for (n, body) in c.bodies.iter().enumerate() {
                 let o = body.openrocket.unwrap_or_default();
                 let h = body.hpr;
-                if n == 0 {
-                    if let Some(pc) = difference_pc(h.apogee_m, o.apogee_m) {
+                if let Some(pc) = difference_pc(h.apogee_m, o.apogee_m) {
+                    if n == 0 {
                         sustainers += 1;
                         within_5pc += usize::from(pc.abs() <= 5.0);
+                    } else {
+                        dropped.push(pc);
                     }
                 }
                 let stored = if body.openrocket.is_some() { "" } else { " (no branch stored)" };
@@ -346,14 +350,22 @@ fn write_bodies(out: &mut String, results: &[FileResult]) {
         out,
         "Each body of a staged flight (the stack's top first, then the stages below it, top down) against the \
          branch OpenRocket stored for it, read from the branch's rows: the highest altitude and its time, the top \
-         speed, the last row's time and speed. A dropped stage flies in hpr as a point mass: nose first under its own \
-         zero-lift drag up to its apogee, then under OpenRocket's tumbling drag area until its own recovery opens \
-         (the book's Stages chapter).\n"
+         speed, the last row's time and speed. A dropped stage flies in hpr in 6-DOF with its own aerodynamics (its \
+         open front lifting as a nose of no length); one unstable at its separation tumbles once its angle of attack \
+         passes 17°, then falls under OpenRocket's tumbling drag area until its own recovery opens (the book's Stages \
+         chapter).\n"
     );
     let _ = writeln!(
         out,
-        "- sustainers (the body with the nose) whose apogee is within 5% of OpenRocket's: {}\n",
+        "- sustainers (the body with the nose) whose apogee is within 5% of OpenRocket's: {}",
         share(within_5pc, sustainers)
+    );
+    let mean_abs = dropped.iter().map(|pc: &f64| pc.abs()).sum::<f64>() / dropped.len().max(1) as f64;
+    let _ = writeln!(
+        out,
+        "- dropped bodies with a stored branch: {}, their apogee's absolute difference a mean {mean_abs:.1}% ({} within 5%)\n",
+        dropped.len(),
+        dropped.iter().filter(|pc| pc.abs() <= 5.0).count()
     );
     let _ = writeln!(
         out,

@@ -26,6 +26,7 @@ fn every_input() -> Dispersion {
         inclination_sd_deg: 1.0,
         heading_sd_deg: 5.0,
         deployment_lag_sd_s: 0.2,
+        ignition_delay_sd_s: 0.3,
     }
 }
 

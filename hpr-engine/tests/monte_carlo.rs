@@ -21,6 +21,7 @@ fn every_input_scattered() -> Dispersion {
         inclination_sd_deg: 1.0,
         heading_sd_deg: 5.0,
         deployment_lag_sd_s: 0.2,
+        ignition_delay_sd_s: 0.3,
     }
 }
 
@@ -94,6 +95,32 @@ fn each_input_scatters_what_it_says_and_nothing_else() {
             }
         }
     }
+}
+
+/// The ignition delay of a motor lit after launch (the two-stage rocket's sustainer's) scatters
+/// alone, drawn after every other input: the others are drawn as they were without it.
+#[test]
+fn an_ignition_delay_scatters_alone_after_the_other_draws() {
+    let rocket = example::two_stage_rocket().unwrap();
+    let columns = MonteCarlo::input_column_names(&rocket);
+    assert_eq!(columns.iter().filter(|c| c.ends_with("_ignition_delay_s")).count(), 1);
+    let at = columns.iter().position(|c| c == "motor_1_ignition_delay_s").unwrap();
+    assert_eq!(at, columns.len() - 1, "{columns:?}");
+    let (draws, sd) = (4000, 0.3);
+    let scattered = options(draws, 11, Dispersion { ignition_delay_sd_s: sd, ..every_input_scattered() });
+    let without = options(draws, 11, Dispersion { ignition_delay_sd_s: 0.0, ..every_input_scattered() });
+    let mut delays = Vec::with_capacity(draws);
+    for i in 0..draws {
+        let (with, plain) =
+            (MonteCarlo::drawn_inputs(&rocket, &scattered, i), MonteCarlo::drawn_inputs(&rocket, &without, i));
+        let same = |a: &f64, b: &f64| a == b || (a.is_nan() && b.is_nan());
+        assert!(with[..at].iter().zip(&plain[..at]).all(|(a, b)| same(a, b)), "flight {i}");
+        assert_eq!(plain[at], 0.0);
+        delays.push(with[at]);
+    }
+    let mean = delays.iter().sum::<f64>() / draws as f64;
+    let measured = (delays.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (draws - 1) as f64).sqrt();
+    assert!((measured / sd - 1.0).abs() < 0.05 && mean.abs() < 4.0 * sd / (draws as f64).sqrt(), "{mean} {measured}");
 }
 
 #[test]

@@ -53,6 +53,8 @@ use crate::rocket::PyRocket;
 ///     inclination_sd_deg: of the rail's angle above the horizon, degrees.
 ///     heading_sd_deg: of the rail's heading, degrees.
 ///     deployment_lag_sd_s: of each parachute's lag after its trigger, s.
+///     ignition_delay_sd_s: of the ignition delay of each motor lit after launch (an upper
+///         stage's, an air start's), s.
 ///     flights: ``(start, stop)`` to fly only flights ``start`` to ``stop - 1`` of the run (a
 ///         slice, flown elsewhere and joined with ``join``; ``hpr.dask`` flies a run so);
 ///         every flight by default. A slice's flights are the whole run's, bit for bit.
@@ -80,7 +82,7 @@ impl PyMonteCarlo {
         drag_table=None, drag=None, mass_sd_fraction=0.0, cg_sd_m=0.0, drag_sd_fraction=0.0,
         impulse_sd_fraction=0.0, burn_time_sd_fraction=0.0, delay_sd_s=0.0, wind_sd_fraction=0.0,
         wind_from_sd_deg=0.0, inclination_sd_deg=0.0, heading_sd_deg=0.0, deployment_lag_sd_s=0.0,
-        flights=None, progress=false
+        ignition_delay_sd_s=0.0, flights=None, progress=false
     ))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
@@ -105,6 +107,7 @@ impl PyMonteCarlo {
         inclination_sd_deg: f64,
         heading_sd_deg: f64,
         deployment_lag_sd_s: f64,
+        ignition_delay_sd_s: f64,
         flights: Option<(i128, i128)>,
         progress: bool,
     ) -> PyResult<Self> {
@@ -137,6 +140,7 @@ impl PyMonteCarlo {
                 inclination_sd_deg,
                 heading_sd_deg,
                 deployment_lag_sd_s,
+                ignition_delay_sd_s,
             },
             flight: FlightOptions { inclination_deg, heading_deg, drag: drag_model, ..FlightOptions::default() },
         };
@@ -217,6 +221,15 @@ impl PyMonteCarlo {
     #[getter]
     fn landing_ellipses(&self, py: Python<'_>) -> PyResult<PyObject> {
         serialized_to_python(py, &self.inner.landing_ellipses())
+    }
+
+    /// Each body's landing ellipses in a staged run: a list, the stack's top first, of
+    /// dictionaries of the body's ``body`` (its name) and ``ellipses`` (as ``landing_ellipses``,
+    /// or None with fewer than three landings); empty for a rocket of one stage. Each body's
+    /// landings are the run's columns ``{body}.landing_east_m``, ``{body}.landing_north_m``, ...
+    #[getter]
+    fn body_landing_ellipses(&self, py: Python<'_>) -> PyResult<PyObject> {
+        serialized_to_python(py, &self.inner.body_landing_ellipses())
     }
 
     /// The apogee's spread: ``count``, ``mean``, ``sd`` and the ``p05``, ``p50`` and ``p95``

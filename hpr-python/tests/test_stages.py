@@ -92,3 +92,23 @@ def test_boosters_beside_the_stack_burn_with_it_and_drop_as_one_body():
     assert strap_ons["landing"]["body"] == "strap-ons"
     with pytest.raises(hpr.HprError, match="expected at least one copy"):
         rocket.add_beside_stage("none", count=0, radial_m=0.05, forward_end_m=0.8)
+
+
+def test_a_monte_carlo_gives_each_bodys_landings_as_arrays_and_scatters_the_ignition_delay():
+    environment = hpr.Environment(32.99, -106.97, 1400.0, wind_speed_m_s=5.0, wind_from_deg=270.0)
+    run = hpr.MonteCarlo(booster_rocket(), environment, 1.8, runs=8, seed=14, inclination_deg=85.0,
+                         heading_deg=270.0, wind_sd_fraction=0.2, ignition_delay_sd_s=0.3)
+    assert run.flown == 8
+    # The sustainer's H54 lights at the booster's burnout: its ignition delay is drawn.
+    delays = run["motor_1_ignition_delay_s"]
+    assert len(set(delays)) == 8 and all(abs(d) < 1.5 for d in delays)
+    assert "motor_2_ignition_delay_s" not in run.columns
+    # Each body's landing, one array a body; the top's are the run's own.
+    for body in ("sustainer", "booster"):
+        east = run[f"{body}.landing_east_m"]
+        assert len(east) == 8 and all(e == e for e in east)
+    assert list(run["sustainer.landing_east_m"]) == list(run["landing_east_m"])
+    assert run["booster.landing_distance_m"].max() < run["landing_distance_m"].min()
+    ellipses = run.body_landing_ellipses
+    assert [b["body"] for b in ellipses] == ["sustainer", "booster"]
+    assert ellipses[0]["ellipses"] == run.landing_ellipses

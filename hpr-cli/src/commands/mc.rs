@@ -62,6 +62,9 @@ pub struct McArgs {
     /// Of each parachute's lag after its trigger, s.
     #[arg(long = "deployment-lag-sd", default_value_t = 0.0, allow_negative_numbers = true)]
     pub deployment_lag_sd: f64,
+    /// Of the ignition delay of each motor lit after launch (an upper stage's, an air start's), s.
+    #[arg(long = "ignition-delay-sd", default_value_t = 0.0, allow_negative_numbers = true)]
+    pub ignition_delay_sd: f64,
     /// Write every flight, its drawn inputs and outcomes, to FILE.csv or FILE.parquet.
     #[arg(long, value_name = "FILE.csv")]
     pub export: Option<PathBuf>,
@@ -91,6 +94,7 @@ impl McArgs {
             inclination_sd_deg: self.inclination_sd,
             heading_sd_deg: self.heading_sd,
             deployment_lag_sd_s: self.deployment_lag_sd,
+            ignition_delay_sd_s: self.ignition_delay_sd,
         }
     }
 }

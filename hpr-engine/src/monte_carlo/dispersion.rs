@@ -1,4 +1,4 @@
-//! The eleven standard deviations a Monte Carlo run scatters its inputs by.
+//! The twelve standard deviations a Monte Carlo run scatters its inputs by.
 
 use hpr_api::{HprError, Result};
 use serde::{Deserialize, Serialize};
@@ -30,11 +30,14 @@ pub struct Dispersion {
     pub heading_sd_deg: f64,
     /// Each parachute's lag after its trigger, s.
     pub deployment_lag_sd_s: f64,
+    /// The ignition delay of each motor lit after launch (an upper stage's, an air start's)
+    /// after its event, s.
+    pub ignition_delay_sd_s: f64,
 }
 
 impl Dispersion {
     /// The standard deviations by name, in the order of the user's page.
-    pub fn named(&self) -> [(&'static str, f64); 11] {
+    pub fn named(&self) -> [(&'static str, f64); 12] {
         [
             ("mass_sd_fraction", self.mass_sd_fraction),
             ("cg_sd_m", self.cg_sd_m),
@@ -47,6 +50,7 @@ impl Dispersion {
             ("inclination_sd_deg", self.inclination_sd_deg),
             ("heading_sd_deg", self.heading_sd_deg),
             ("deployment_lag_sd_s", self.deployment_lag_sd_s),
+            ("ignition_delay_sd_s", self.ignition_delay_sd_s),
         ]
     }
 

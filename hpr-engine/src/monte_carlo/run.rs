@@ -320,6 +320,12 @@ impl MonteCarlo {
     pub fn landing_ellipses(&self) -> Option<LandingEllipses> {
         self.figures().landing_ellipses()
     }
+
+    /// Each body's landing ellipses in a staged run, the stack's top first; empty for a run of
+    /// one body.
+    pub fn body_landing_ellipses(&self) -> Vec<super::BodyLandingEllipses> {
+        self.figures().body_landing_ellipses()
+    }
 }
 
 fn check_runs(runs: usize) -> Result<()> {
@@ -357,7 +363,16 @@ fn rocket_input_columns(rocket: &Rocket) -> Vec<String> {
     for p in 1..=rocket.parachute_devices().len() {
         columns.push(format!("parachute_{p}_lag_s"));
     }
+    for k in lit_after_launch(rocket) {
+        columns.push(format!("motor_{}_ignition_delay_s", k + 1));
+    }
     columns
+}
+
+/// The motors lit after launch (an upper stage's, an air start's), by index: each has its
+/// ignition delay drawn.
+fn lit_after_launch(rocket: &Rocket) -> impl Iterator<Item = usize> + '_ {
+    rocket.motors().iter().enumerate().filter(|(_, m)| !m.ignition.is_at_launch()).map(|(k, _)| k)
 }
 
 /// A summary's numbers by name, the landing's prefixed `landing_`, in the summary's order.
@@ -426,6 +441,8 @@ struct Drawn {
     inclination_deg: f64,
     heading_deg: f64,
     lags_s: Vec<f64>,
+    /// The ignition delay of each motor lit after launch, s, in the motors' order.
+    ignition_delays_s: Vec<f64>,
     /// The ensemble member flown, in an ensemble's environment.
     ensemble_member: Option<usize>,
 }
@@ -433,7 +450,8 @@ struct Drawn {
 /// Draws every input of flight `index`, in a fixed order, whether or not it is scattered, so
 /// turning one input's scatter on or off leaves the others' draws as they were. Of an ensemble
 /// of `members`, the member is drawn last (uniform over them), so the other inputs are drawn as
-/// in a run without an ensemble.
+/// in a run without an ensemble; the ignition delays of the motors lit after launch come after
+/// it, so a run drew every other input as it did before they were scattered.
 fn draw(rocket: &Rocket, options: &MonteCarloOptions, members: Option<usize>, index: usize) -> Drawn {
     let d = &options.dispersion;
     let mut rng = FlightRng::new(options.seed, index as u64);
@@ -457,13 +475,15 @@ fn draw(rocket: &Rocket, options: &MonteCarloOptions, members: Option<usize>, in
     let lags_s: Vec<f64> =
         rocket.parachute_devices().iter().map(|p| p.lag_s + d.deployment_lag_sd_s * rng.standard_normal()).collect();
     let ensemble_member = members.map(|count| rng.below(count));
+    let ignition_delays_s = lit_after_launch(rocket)
+        .map(|k| rocket.motors()[k].ignition.delay_s + d.ignition_delay_sd_s * rng.standard_normal())
+        .collect();
     drawn_with_columns(
-        mass_scale,
-        cg_shift_m,
-        drag_scale,
+        [mass_scale, cg_shift_m, drag_scale],
         motors,
         [wind_speed_scale, wind_from_shift_deg, inclination_deg, heading_deg],
         lags_s,
+        ignition_delays_s,
         ensemble_member,
     )
 }
@@ -496,18 +516,27 @@ fn drawn_from_columns(rocket: &Rocket, members: Option<usize>, mut columns: Vec<
         .collect();
     let wind_at = 3 + 3 * motor_count;
     let wind_and_rail = [columns[wind_at], columns[wind_at + 1], columns[wind_at + 2], columns[wind_at + 3]];
-    let lags_s = columns[wind_at + 4..].to_vec();
-    Ok(drawn_with_columns(columns[0], columns[1], columns[2], motors, wind_and_rail, lags_s, ensemble_member))
+    let lags_at = wind_at + 4;
+    let ignitions_at = lags_at + rocket.parachute_devices().len();
+    let lags_s = columns[lags_at..ignitions_at].to_vec();
+    let ignition_delays_s = columns[ignitions_at..].to_vec();
+    Ok(drawn_with_columns(
+        [columns[0], columns[1], columns[2]],
+        motors,
+        wind_and_rail,
+        lags_s,
+        ignition_delays_s,
+        ensemble_member,
+    ))
 }
 
 /// The draws with their columns, in the order of [`input_columns`].
 fn drawn_with_columns(
-    mass_scale: f64,
-    cg_shift_m: f64,
-    drag_scale: f64,
+    [mass_scale, cg_shift_m, drag_scale]: [f64; 3],
     motors: Vec<(f64, f64, Option<f64>)>,
     [wind_speed_scale, wind_from_shift_deg, inclination_deg, heading_deg]: [f64; 4],
     lags_s: Vec<f64>,
+    ignition_delays_s: Vec<f64>,
     ensemble_member: Option<usize>,
 ) -> Drawn {
     let mut columns = vec![mass_scale, cg_shift_m, drag_scale];
@@ -516,6 +545,7 @@ fn drawn_with_columns(
     }
     columns.extend([wind_speed_scale, wind_from_shift_deg, inclination_deg, heading_deg]);
     columns.extend(&lags_s);
+    columns.extend(&ignition_delays_s);
     columns.extend(ensemble_member.map(|member| member as f64));
     Drawn {
         columns,
@@ -528,6 +558,7 @@ fn drawn_with_columns(
         inclination_deg,
         heading_deg,
         lags_s,
+        ignition_delays_s,
         ensemble_member,
     }
 }
@@ -612,8 +643,15 @@ fn dispersed_inputs(
     // A canopy can't open before its charge fires: a lag drawn below zero opens at the
     // trigger (the drawn column keeps the number drawn).
     let lags_s = drawn.lags_s.iter().map(|lag_s| lag_s.max(0.0)).collect();
+    // A motor can't light before its event: a delay drawn below zero lights at it (the drawn
+    // column keeps the number drawn). Unscattered, the nominal delays stand.
+    let ignition_delays_s = if d.ignition_delay_sd_s > 0.0 {
+        lit_after_launch(rocket).zip(&drawn.ignition_delays_s).map(|(k, delay_s)| (k, delay_s.max(0.0))).collect()
+    } else {
+        Vec::new()
+    };
     // The nominal rocket's compiled form with these parts changed (not compiled again).
-    let dispersed = rocket.with_dispersed_parts(DispersedParts { structure, motors, lags_s })?;
+    let dispersed = rocket.with_dispersed_parts(DispersedParts { structure, motors, lags_s, ignition_delays_s })?;
 
     // The member's air and wind, before the wind is scattered.
     let mut environment = match drawn.ensemble_member {

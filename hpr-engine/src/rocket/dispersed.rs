@@ -29,6 +29,8 @@ pub struct DispersedParts {
     pub motors: Vec<Motor>,
     /// Each parachute's lag, s, in the design's order.
     pub lags_s: Vec<f64>,
+    /// Motors whose ignition delay changes: (the motor's index, its delay after its event, s).
+    pub ignition_delays_s: Vec<(usize, f64)>,
 }
 
 impl Rocket {
@@ -46,6 +48,15 @@ impl Rocket {
         }
         for (parachute, lag_s) in design.parachutes.iter_mut().zip(parts.lags_s) {
             parachute.lag_s = lag_s;
+        }
+        for &(k, delay_s) in &parts.ignition_delays_s {
+            if let Some(mounted) = design.motors.get_mut(k) {
+                mounted.ignition.delay_s = delay_s;
+            }
+        }
+        // A motor lit at another time moves the events the compiled form holds: compiled again.
+        if !parts.ignition_delays_s.is_empty() {
+            return Rocket::from_design(design);
         }
         match self.structure_for(parts.structure)? {
             Some(structure) if self.same_motor_dimensions(&design) => {
@@ -159,6 +170,7 @@ mod tests {
                 .map(|m| Motor::new(m.motor.model().scaled(impulse, burn).unwrap(), Some(1.5)).unwrap())
                 .collect(),
             lags_s: vec![lag_s; rocket.parachute_devices().len()],
+            ignition_delays_s: Vec::new(),
         }
     }
 

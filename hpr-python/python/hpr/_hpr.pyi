@@ -425,6 +425,7 @@ class MonteCarlo:
         inclination_sd_deg: float = 0.0,
         heading_sd_deg: float = 0.0,
         deployment_lag_sd_s: float = 0.0,
+        ignition_delay_sd_s: float = 0.0,
         flights: tuple[int, int] | None = None,
         progress: bool = False,
     ) -> MonteCarlo: ...
@@ -446,6 +447,8 @@ class MonteCarlo:
     def columns(self) -> list[str]: ...
     @property
     def landing_ellipses(self) -> dict[str, dict[str, float]] | None: ...
+    @property
+    def body_landing_ellipses(self) -> list[dict[str, Any]]: ...
     @property
     def apogee_spread(self) -> dict[str, float]: ...
     @property

@@ -20,6 +20,7 @@ EVERY_INPUT = dict(
     inclination_sd_deg=1.0,
     heading_sd_deg=5.0,
     deployment_lag_sd_s=0.2,
+    ignition_delay_sd_s=0.3,
 )
 
 
@@ -111,7 +112,7 @@ def test_a_drag_function_flies_every_flight_as_its_table_does():
 
 
 def test_a_run_is_hpr_mcs_bit_for_bit(tmp_path):
-    """The spec's run of the level-1 design, all eleven inputs scattered, from Python and from
+    """The spec's run of the level-1 design, every input scattered, from Python and from
     `hpr mc --export`: the same CSV, byte for byte (both built in release)."""
     import os
     import pathlib
@@ -132,7 +133,7 @@ def test_a_run_is_hpr_mcs_bit_for_bit(tmp_path):
         "--impulse-sd": "impulse_sd_fraction", "--burn-time-sd": "burn_time_sd_fraction",
         "--delay-sd": "delay_sd_s", "--wind-sd": "wind_sd_fraction", "--wind-from-sd": "wind_from_sd_deg",
         "--inclination-sd": "inclination_sd_deg", "--heading-sd": "heading_sd_deg",
-        "--deployment-lag-sd": "deployment_lag_sd_s",
+        "--deployment-lag-sd": "deployment_lag_sd_s", "--ignition-delay-sd": "ignition_delay_sd_s",
     }
     arguments = [str(command), "mc", str(design), "--runs", "40", "--seed", "2026", "--wind", "4",
                  "--wind-from", "270", "--export", str(exported)]

@@ -172,8 +172,9 @@ impl PyFlight {
     }
 
     /// What happened, in order: a list of dictionaries, each with its ``kind`` (``"liftoff"``,
-    /// ``"rail_exit"``, ``"burnout"``, ``"apogee"``, ``"trigger"``, ``"deployment"``,
-    /// ``"ground_hit"``), ``index`` (the parachute or motor it is about, or None),
+    /// ``"rail_exit"``, ``"burnout"``, ``"ignition"``, ``"separation"``, ``"apogee"``,
+    /// ``"tumble"`` (a dropped stage's), ``"trigger"``, ``"deployment"``, ``"ground_hit"``),
+    /// ``index`` (the parachute, motor or stage it is about, or None),
     /// ``time_s`` (s) and ``sample``, the flight's state then (the recording's columns).
     #[getter]
     fn events(&self, py: Python<'_>) -> PyResult<PyObject> {

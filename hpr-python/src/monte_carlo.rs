@@ -54,6 +54,8 @@ use crate::rocket::PyRocket;
 ///     inclination_sd_deg: of the rail's angle above the horizon, degrees.
 ///     heading_sd_deg: of the rail's heading, degrees.
 ///     deployment_lag_sd_s: of each parachute's lag after its trigger, s.
+///     ignition_delay_sd_s: of the ignition delay of each motor lit after launch (an upper
+///         stage's, an air start's), s.
 ///     flights: ``(start, stop)`` to fly only flights ``start`` to ``stop - 1`` of the run (a
 ///         slice, flown elsewhere and joined with ``join``; ``hpr.dask`` flies a run so);
 ///         every flight by default. A slice's flights are the whole run's, bit for bit.
@@ -81,7 +83,7 @@ impl PyMonteCarlo {
         drag_table=None, drag=None, mass_sd_fraction=0.0, cg_sd_m=0.0, drag_sd_fraction=0.0,
         impulse_sd_fraction=0.0, burn_time_sd_fraction=0.0, delay_sd_s=0.0, wind_sd_fraction=0.0,
         wind_from_sd_deg=0.0, inclination_sd_deg=0.0, heading_sd_deg=0.0, deployment_lag_sd_s=0.0,
-        flights=None, progress=false
+        ignition_delay_sd_s=0.0, flights=None, progress=false
     ))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
@@ -106,6 +108,7 @@ impl PyMonteCarlo {
         inclination_sd_deg: f64,
         heading_sd_deg: f64,
         deployment_lag_sd_s: f64,
+        ignition_delay_sd_s: f64,
         flights: Option<(i128, i128)>,
         progress: bool,
     ) -> PyResult<Self> {
@@ -138,6 +141,7 @@ impl PyMonteCarlo {
                 inclination_sd_deg,
                 heading_sd_deg,
                 deployment_lag_sd_s,
+                ignition_delay_sd_s,
             },
             flight: FlightOptions { inclination_deg, heading_deg, drag: drag_model, ..FlightOptions::default() },
         };
@@ -226,7 +230,7 @@ impl PyMonteCarlo {
     /// landings). Empty for a rocket of one stage, whose ellipses are ``landing_ellipses``.
     #[getter]
     fn body_landing_ellipses(&self, py: Python<'_>) -> PyResult<PyObject> {
-        serialized_to_python(py, &self.inner.figures().body_landing_ellipses())
+        serialized_to_python(py, &self.inner.body_landing_ellipses())
     }
 
     /// The landings body by body, as the landing map draws them: a list with a dictionary a

@@ -425,6 +425,7 @@ class MonteCarlo:
         inclination_sd_deg: float = 0.0,
         heading_sd_deg: float = 0.0,
         deployment_lag_sd_s: float = 0.0,
+        ignition_delay_sd_s: float = 0.0,
         flights: tuple[int, int] | None = None,
         progress: bool = False,
     ) -> MonteCarlo: ...

@@ -13,7 +13,7 @@
 
 use hpr_api::{AtmosphereContext, Result};
 use hpr_engine::environment::Environment;
-use hpr_formats::flight_log::{read_column, value_at, FOOT_M};
+use hpr_formats::flight_log::{read_column, value_at, FlightLog, FOOT_M};
 
 use super::spec::{read_text, rocketpy_data_dir, LogSpec, RocketSpec};
 
@@ -46,6 +46,106 @@ pub fn top_vertical_speed_m_s(log: &LogSpec) -> Result<Option<f64>> {
     let text = read_text(&rocketpy_data_dir().join(&log.file))?;
     let series = read_column(&text, &log.file, &log.time_column, column, 1)?;
     Ok(series.iter().map(|s| s[1]).filter(|v| v.abs() <= GLITCH_SPEED_M_S).reduce(f64::max))
+}
+
+/// Half the span of the parabola fitted to a log's altitude for its vertical speed, s: wide
+/// enough to average a barometer's noise, narrow against the boost's few seconds.
+const SLOPE_HALF_WINDOW_S: f64 = 0.5;
+/// The fewest samples such a window needs (a log at one sample a second has no such window).
+const SLOPE_MIN_SAMPLES: usize = 5;
+/// The span at the start of an accelerometer's record taken as its reading on the pad, s.
+const PAD_READING_S: f64 = 0.1;
+
+/// The log's top vertical speed on the ascent from its altitude, m/s: the largest slope at a
+/// sample of the least-squares parabola through the samples within [`SLOPE_HALF_WINDOW_S`] of
+/// it. A logged speed column or the altitude's sample-to-sample slope carries the barometer's
+/// noise (Andromeda's column peaks 10% above its neighbours); a local fit averages it out.
+/// `None` where the log is too sparse.
+pub fn top_vertical_speed_from_altitude(log: &FlightLog) -> Option<f64> {
+    let apogee_t = log.apogee()[0];
+    log.samples
+        .iter()
+        .filter(|s| s[0] <= apogee_t)
+        .filter_map(|&[t, _]| {
+            let window: Vec<[f64; 2]> = log
+                .samples
+                .iter()
+                .filter(|s| (s[0] - t).abs() <= SLOPE_HALF_WINDOW_S)
+                .map(|s| [s[0] - t, s[1]])
+                .collect();
+            // Both sides of the window filled: a parabola fitted to one side and read at its end
+            // (at the log's first sample, or its last) extrapolates.
+            let spans_both = window.first().is_some_and(|s| s[0] <= -0.8 * SLOPE_HALF_WINDOW_S)
+                && window.last().is_some_and(|s| s[0] >= 0.8 * SLOPE_HALF_WINDOW_S);
+            (spans_both && window.len() >= SLOPE_MIN_SAMPLES).then(|| parabola_slope_at_zero(&window)).flatten()
+        })
+        .filter(|v| v.abs() <= GLITCH_SPEED_M_S)
+        .reduce(f64::max)
+}
+
+/// The slope at x = 0 of the least-squares parabola through `points` (x, y): the normal
+/// equations solved by Cramer's rule; `None` when they are singular.
+fn parabola_slope_at_zero(points: &[[f64; 2]]) -> Option<f64> {
+    let mut s = [0.0; 5];
+    let mut r = [0.0; 3];
+    for &[x, y] in points {
+        let mut p = 1.0;
+        for (k, sk) in s.iter_mut().enumerate() {
+            *sk += p;
+            if k < 3 {
+                r[k] += p * y;
+            }
+            p *= x;
+        }
+    }
+    let det3 = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let a = [[s[0], s[1], s[2]], [s[1], s[2], s[3]], [s[2], s[3], s[4]]];
+    let det = det3(a);
+    if det.abs() < 1e-12 {
+        return None;
+    }
+    let mut b = a;
+    for (row, rk) in b.iter_mut().zip(r) {
+        row[1] = rk;
+    }
+    Some(det3(b) / det)
+}
+
+/// The top speed the log's accelerometer gives, m/s: its reading less its mean over the first
+/// [`PAD_READING_S`] (the pad's, gravity and the instrument's offset together), integrated by
+/// trapezoids from the start. Along the axis that is the speed along the axis, neglecting the
+/// small turn of gravity's component as the path leans; for a vertical acceleration it is the
+/// vertical speed. `None` where the log has no accelerometer.
+pub fn top_speed_from_accelerometer(log: &LogSpec) -> Result<Option<f64>> {
+    let Some(accelerometer) = &log.accelerometer else { return Ok(None) };
+    let text = read_text(&rocketpy_data_dir().join(&log.file))?;
+    let series = read_column(&text, &log.file, &accelerometer.time_column, &accelerometer.column, 1)?;
+    let scale = match accelerometer.unit.as_str() {
+        "g" => STANDARD_GRAVITY_M_S2,
+        "m/s2" => 1.0,
+        other => {
+            return Err(hpr_api::HprError::invalid(format!("an accelerometer's unit is `g` or `m/s2`, got `{other}`")))
+        }
+    };
+    Ok(integrated_top_speed(&series, scale))
+}
+
+/// The largest running integral of `scale` × (reading − the mean reading over the first
+/// [`PAD_READING_S`]).
+fn integrated_top_speed(series: &[[f64; 2]], scale: f64) -> Option<f64> {
+    let start = series.first()?[0];
+    let pad: Vec<f64> = series.iter().take_while(|s| s[0] <= start + PAD_READING_S).map(|s| s[1]).collect();
+    let pad_reading = pad.iter().sum::<f64>() / pad.len() as f64;
+    let mut speed: f64 = 0.0;
+    let mut top: f64 = 0.0;
+    for w in series.windows(2) {
+        speed += 0.5 * scale * (w[0][1] + w[1][1] - 2.0 * pad_reading) * (w[1][0] - w[0][0]);
+        top = top.max(speed);
+    }
+    Some(top)
 }
 
 /// The drag coefficient the accelerometer measured at one time of the coast.
@@ -119,6 +219,53 @@ fn coast_cd(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_parabolas_slope_is_found_through_noise() {
+        // h = 3 + 40 t + 5 t² sampled at t = -0.5..0.5: the slope at 0 is 40.
+        let points: Vec<[f64; 2]> = (0..11)
+            .map(|i| {
+                let t = -0.5 + 0.1 * f64::from(i);
+                [t, 3.0 + 40.0 * t + 5.0 * t * t + if i % 2 == 0 { 0.3 } else { -0.3 }]
+            })
+            .collect();
+        let slope = parabola_slope_at_zero(&points).unwrap();
+        assert!((slope - 40.0).abs() < 0.5, "{slope}");
+        assert!(parabola_slope_at_zero(&[[0.0, 1.0], [0.0, 2.0], [0.0, 3.0]]).is_none());
+        // A climb at 10 + 20 t m/s to apogee at 2 s (then down): its top speed, 50 m/s at 2 s, less
+        // the window's lean past the top.
+        let samples: Vec<[f64; 2]> = (0..=400)
+            .map(|i| {
+                let t = 0.01 * f64::from(i);
+                [t, if t <= 2.0 { 10.0 * t + 10.0 * t * t } else { 60.0 - 5.0 * (t - 2.0).powi(2) }]
+            })
+            .collect();
+        let top = top_vertical_speed_from_altitude(&FlightLog { samples, glitches: 0 }).unwrap();
+        assert!(top > 40.0 && top < 50.0, "{top}");
+    }
+
+    #[test]
+    fn an_accelerometer_is_integrated_from_its_pad_reading() {
+        // 0.9 g on the pad (an offset), then 5 g more for 2 s, then 1 g less: top 10 g·s.
+        let series: Vec<[f64; 2]> = (0..=400)
+            .map(|i| {
+                let t = 0.01 * f64::from(i);
+                [
+                    t,
+                    0.9 + if t > 0.5 && t <= 2.5 {
+                        5.0
+                    } else if t > 2.5 {
+                        -1.0
+                    } else {
+                        0.0
+                    },
+                ]
+            })
+            .collect();
+        let top = integrated_top_speed(&series, STANDARD_GRAVITY_M_S2).unwrap();
+        assert!((top - 10.0 * STANDARD_GRAVITY_M_S2).abs() < 0.1, "{top}");
+        assert!(integrated_top_speed(&[], 1.0).is_none());
+    }
 
     #[test]
     fn the_coasts_drag_is_newtons_second_law_over_the_dynamic_pressure() {

@@ -156,10 +156,11 @@ fn motor_masses(motor: &Value) -> Result<(Vec<PointMass>, PointMass)> {
     }
 }
 
-/// The rocket's motor as hpr flies it, and its nozzle's position aft of the nose tip, m; with
-/// `nozzle_exit`, its exit diameter is the notebook's ([`nozzle_exit_diameter_m`]).
-pub fn motor(spec: &RocketSpec, nozzle_exit: bool) -> Result<(Motor, f64)> {
-    let definition = &spec.rocketpy_motor;
+/// The rocket's motor as hpr flies it (the notebook's with `notebook`, else with the suite's
+/// [`super::spec::FlownMotorSpec`] changes), and its nozzle's position aft of the nose tip, m;
+/// with `nozzle_exit`, its exit diameter is the notebook's ([`nozzle_exit_diameter_m`]).
+pub fn motor(spec: &RocketSpec, notebook: bool, nozzle_exit: bool) -> Result<(Motor, f64)> {
+    let definition = &spec.motor_definition(notebook);
     let file = definition["thrust_source"].as_str().unwrap_or("");
     let text = read_text(&rocketpy_data_dir().join(file))?;
     // A load cell's offset leaves a few negative points at the end of some static fires
@@ -182,7 +183,7 @@ pub fn motor(spec: &RocketSpec, nozzle_exit: bool) -> Result<(Motor, f64)> {
     let nozzle_m = spec.motor_origin_m - sign * number(definition, "nozzle_position");
     let designation = file.rsplit('/').next().unwrap_or(file).trim_end_matches(".eng").trim_end_matches(".csv");
     let model = ThrustCurveMotor::new(ThrustCurveSpec {
-        manufacturer: spec.team.clone(),
+        manufacturer: definition["manufacturer"].as_str().unwrap_or(&spec.team).to_string(),
         designation: designation.to_string(),
         diameter_m: spec.motor_diameter_m,
         length_m: 2.0 * centre_m,

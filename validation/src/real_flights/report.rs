@@ -8,7 +8,10 @@ use serde_json::Value;
 
 use hpr_formats::flight_log::{compare_ascent, fit_drag, value_at};
 
-use super::evidence::{coast_drag, satellite_apogee_gain_m, top_vertical_speed_m_s, CoastDrag};
+use super::evidence::{
+    coast_drag, satellite_apogee_gain_m, top_speed_from_accelerometer, top_vertical_speed_from_altitude,
+    top_vertical_speed_m_s, CoastDrag,
+};
 use super::log::read as read_log;
 use super::rocket::{build, build_variant, Variant};
 use super::spec::{RocketSpec, Suite};
@@ -70,12 +73,35 @@ pub struct RocketRow {
     pub log_top_vertical_speed_m_s: Option<f64>,
     /// hpr own drag's.
     pub own_top_vertical_speed_m_s: f64,
+    /// The log's top vertical speed from its altitude (a local fit), m/s.
+    pub log_altitude_top_speed_m_s: Option<f64>,
+    /// The log's top speed from its accelerometer, m/s, and whether it is along the axis (else
+    /// vertical).
+    pub accelerometer_top_speed_m_s: Option<(f64, bool)>,
     /// The coast's drag measured by the log's accelerometer, with hpr's and the team's there.
     pub coast_rows: Vec<CoastRow>,
     /// The own-drag apogee of each of [`VARIANTS`], m.
     pub variant_apogees_m: Vec<f64>,
-    /// The own-drag top vertical speed of each of [`VARIANTS`], m/s.
-    pub variant_top_vertical_speeds_m_s: Vec<f64>,
+    /// The own-drag top airspeed and top vertical speed of each of [`VARIANTS`], m/s.
+    pub variant_top_speeds_m_s: Vec<(f64, f64)>,
+}
+
+impl RocketRow {
+    /// The log's top speed the boost is judged by, m/s, and hpr's own-drag one to set against
+    /// it: the accelerometer's where the log has one (along the axis against hpr's top airspeed,
+    /// vertical against its top vertical speed), else the vertical speed from the altitude.
+    pub fn boost_speeds_m_s(&self) -> Option<(f64, f64)> {
+        self.boost_speeds_with((self.own_speed_m_s, self.own_top_vertical_speed_m_s))
+    }
+
+    /// [`Self::boost_speeds_m_s`] against a flight of `top` (airspeed, vertical speed), m/s.
+    pub fn boost_speeds_with(&self, top: (f64, f64)) -> Option<(f64, f64)> {
+        match (self.accelerometer_top_speed_m_s, self.log_altitude_top_speed_m_s) {
+            (Some((v, true)), _) => Some((v, top.0)),
+            (Some((v, false)), _) | (None, Some(v)) => Some((v, top.1)),
+            (None, None) => None,
+        }
+    }
 }
 
 /// One time of the coast: the accelerometer's C_D against hpr's own and the team's.
@@ -130,10 +156,16 @@ pub fn hoerner_base_cd(base_to_body_diameter: f64, forebody_friction_cd: f64) ->
 /// Other designs of a suite rocket, to measure what each assumption moves: the finish and the
 /// nozzle's pressure thrust ([`Variant`]).
 pub const VARIANTS: [(&str, Variant); 4] = [
-    ("smooth paint (20 µm)", Variant { roughness_m: 20e-6, nozzle_exit: false, fins: true }),
-    ("hydraulically smooth", Variant { roughness_m: 0.0, nozzle_exit: false, fins: true }),
-    ("nozzle's pressure thrust", Variant { roughness_m: REGULAR_PAINT_ROUGHNESS_M, nozzle_exit: true, fins: true }),
-    ("smooth paint and the nozzle's thrust", Variant { roughness_m: 20e-6, nozzle_exit: true, fins: true }),
+    ("smooth paint (20 µm)", Variant { roughness_m: 20e-6, nozzle_exit: false, fins: true, notebook_motor: false }),
+    ("hydraulically smooth", Variant { roughness_m: 0.0, nozzle_exit: false, fins: true, notebook_motor: false }),
+    (
+        "nozzle's pressure thrust",
+        Variant { roughness_m: REGULAR_PAINT_ROUGHNESS_M, nozzle_exit: true, fins: true, notebook_motor: false },
+    ),
+    (
+        "smooth paint and the nozzle's thrust",
+        Variant { roughness_m: 20e-6, nozzle_exit: true, fins: true, notebook_motor: false },
+    ),
 ];
 
 /// hpr's C_D0 and its terms at one Mach number, against the team's curve.
@@ -158,7 +190,9 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
     let rocket = build(spec)?;
     let own = fly(spec, &rocket, DragChoice::Own, Setup::Hpr)?;
     let team = fly(spec, &rocket, DragChoice::Team, Setup::Hpr)?;
-    let same = fly(spec, &rocket, DragChoice::Team, Setup::AsRocketPy)?;
+    // RocketPy's inputs: the notebook's motor.
+    let notebook = build_variant(spec, Variant { notebook_motor: true, ..Variant::default() })?;
+    let same = fly(spec, &notebook, DragChoice::Team, Setup::AsRocketPy)?;
     let results = reference.map(|r| &r["rockets"][&spec.name]["results"]);
     let rp = |key: &str| results.and_then(|r| r[key].as_f64());
     let log = spec.log.as_ref().map(read_log).transpose()?;
@@ -207,13 +241,13 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         Ok(flight.column("velocity_up_m_s")?.into_iter().fold(f64::NEG_INFINITY, f64::max))
     };
     let own_top_vertical_speed_m_s = top_up(&own.flight)?;
-    let (mut variant_apogees_m, mut variant_top_vertical_speeds_m_s) = (Vec::new(), Vec::new());
+    let (mut variant_apogees_m, mut variant_top_speeds_m_s) = (Vec::new(), Vec::new());
     for (_, variant) in VARIANTS {
         let flown = fly(spec, &build_variant(spec, variant)?, DragChoice::Own, Setup::Hpr)?;
         variant_apogees_m.push(flown.apogee_gain_m);
-        variant_top_vertical_speeds_m_s.push(top_up(&flown.flight)?);
+        variant_top_speeds_m_s.push((flown.flight.max_speed_m_s(), top_up(&flown.flight)?));
     }
-    let mut margin_rocket = rocket.clone();
+    let mut margin_rocket = notebook.clone();
     margin_rocket.set_body_lift(false);
     Ok(RocketRow {
         name: spec.name.clone(),
@@ -239,9 +273,15 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         satellite_apogee_m: spec.log.as_ref().map(satellite_apogee_gain_m).transpose()?.flatten(),
         log_top_vertical_speed_m_s: spec.log.as_ref().map(top_vertical_speed_m_s).transpose()?.flatten(),
         own_top_vertical_speed_m_s,
+        log_altitude_top_speed_m_s: log.as_ref().and_then(top_vertical_speed_from_altitude),
+        accelerometer_top_speed_m_s: match spec.log.as_ref() {
+            Some(l) => top_speed_from_accelerometer(l)?
+                .map(|v| (v, l.accelerometer.as_ref().is_some_and(|a| a.axis == "axial"))),
+            None => None,
+        },
         coast_rows,
         variant_apogees_m,
-        variant_top_vertical_speeds_m_s,
+        variant_top_speeds_m_s,
     })
 }
 
@@ -425,20 +465,24 @@ fn barometric_and_satellite(out: &mut String, rows: &[RocketRow]) {
 /// accelerometer.
 fn boost_and_coast(out: &mut String, rows: &[RocketRow]) {
     let _ = writeln!(out, "## Boost and coast\n");
-    let _ = writeln!(out, "The top vertical speed comes at burnout: it says how well the motor and the mass are flown, before the coast says how well the drag is. Where the log has a vertical speed:\n");
+    let _ = writeln!(out, "The top speed comes at burnout: it says how well the motor and the mass are flown, before the coast says how well the drag is. A log's speed column, where it has one, is its instrument's (a barometer's derivative, or an accelerometer's integral corrected by the barometer); \"from the altitude\" is the largest slope of a least-squares parabola through each second of the log's altitude (a barometer's noise averaged out; a log at one sample a second has none); \"from the accelerometer\" is the log's accelerometer less its reading on the pad, integrated from the pad: along the rocket's axis (a speed along the path, set against hpr's top airspeed) or, for a flight computer's vertical acceleration, vertical. The difference is against the accelerometer's where there is one, else the altitude's:\n");
     let _ = writeln!(
         out,
-        "| rocket | top vertical speed, log (m/s) | hpr, own drag (m/s) | difference | apogee error, own drag |"
+        "| rocket | log's speed column (m/s) | from the altitude (m/s) | from the accelerometer (m/s) | hpr, own drag (m/s) | difference | apogee error, own drag |"
     );
-    let _ = writeln!(out, "|---|---|---|---|---|");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|");
     for r in rows {
-        let Some(log) = r.log_top_vertical_speed_m_s else { continue };
+        let Some((log, own)) = r.boost_speeds_m_s() else { continue };
         let _ = writeln!(
             out,
-            "| {} | {log:.0} | {:.0} | {:+.1}% | {:+.1}% |",
+            "| {} | {} | {} | {} | {own:.0}{} | {:+.1}% | {:+.1}% |",
             r.name,
-            r.own_top_vertical_speed_m_s,
-            error_pct(r.own_top_vertical_speed_m_s, log),
+            opt(r.log_top_vertical_speed_m_s, 0),
+            opt(r.log_altitude_top_speed_m_s, 0),
+            r.accelerometer_top_speed_m_s
+                .map_or("—".into(), |(v, axial)| format!("{v:.0} ({})", if axial { "axial" } else { "vertical" })),
+            if matches!(r.accelerometer_top_speed_m_s, Some((_, true))) { " (airspeed)" } else { " (vertical)" },
+            error_pct(own, log),
             error_pct(r.own_m, r.measured_m),
         );
     }
@@ -545,7 +589,7 @@ fn variants(out: &mut String, rows: &[RocketRow]) {
     let Some(k) = nozzle else { return };
     let _ = writeln!(
         out,
-        "The boost with and without the nozzle's pressure thrust, top vertical speed against the log's:\n"
+        "The boost with and without the nozzle's pressure thrust, top speed against the log's (as in the boost table above):\n"
     );
     let _ = writeln!(
         out,
@@ -553,14 +597,16 @@ fn variants(out: &mut String, rows: &[RocketRow]) {
     );
     let _ = writeln!(out, "|---|---|---|---|---|---|");
     for r in rows {
-        let Some(log) = r.log_top_vertical_speed_m_s else { continue };
-        let with = r.variant_top_vertical_speeds_m_s[k];
+        let (Some((log, own)), Some((_, with))) =
+            (r.boost_speeds_m_s(), r.boost_speeds_with(r.variant_top_speeds_m_s[k]))
+        else {
+            continue;
+        };
         let _ = writeln!(
             out,
-            "| {} | {log:.0} | {:.0} | {:+.1}% | {with:.0} | {:+.1}% |",
+            "| {} | {log:.0} | {own:.0} | {:+.1}% | {with:.0} | {:+.1}% |",
             r.name,
-            r.own_top_vertical_speed_m_s,
-            error_pct(r.own_top_vertical_speed_m_s, log),
+            error_pct(own, log),
             error_pct(with, log),
         );
     }
@@ -600,6 +646,14 @@ pub fn readme(suite: &Suite) -> String {
             r.rocketpy_motor["thrust_source"].as_str().unwrap_or(""),
             r.rocketpy_motor["class"].as_str().unwrap_or("")
         );
+        if let Some(flown) = &r.flown_motor {
+            let _ = writeln!(
+                out,
+                "- Motor hpr flies: RocketPy `data/{}`, {}",
+                r.motor_definition(false)["thrust_source"].as_str().unwrap_or(""),
+                flown.why
+            );
+        }
         let _ = writeln!(out, "- The team's drag: {}.", r.drag.source);
         let _ = writeln!(out, "- Measured apogee: {} m, {}.", r.measured.apogee_agl_m, r.measured.source);
         match &r.log {
@@ -613,6 +667,13 @@ pub fn readme(suite: &Suite) -> String {
             None => {
                 let _ = writeln!(out, "- Log: none.");
             }
+        }
+        if let Some(a) = r.log.as_ref().and_then(|l| l.accelerometer.as_ref()) {
+            let _ = writeln!(
+                out,
+                "- Accelerometer: columns `{}` (s) and `{}` ({}, {}): {}.",
+                a.time_column, a.column, a.unit, a.axis, a.what
+            );
         }
         for a in &r.assumptions {
             let _ = writeln!(out, "- Assumed: {a}");

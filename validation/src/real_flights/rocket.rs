@@ -47,12 +47,14 @@ pub struct Variant {
     pub nozzle_exit: bool,
     /// With its fins (without, its friction is the body's alone).
     pub fins: bool,
+    /// The notebook's motor, where the suite flies another ([`super::spec::FlownMotorSpec`]).
+    pub notebook_motor: bool,
 }
 
 impl Default for Variant {
     /// The suite's design: regular paint, the thrust curve as measured, the fins on.
     fn default() -> Self {
-        Self { roughness_m: REGULAR_PAINT_ROUGHNESS_M, nozzle_exit: false, fins: true }
+        Self { roughness_m: REGULAR_PAINT_ROUGHNESS_M, nozzle_exit: false, fins: true, notebook_motor: false }
     }
 }
 
@@ -167,7 +169,7 @@ pub fn build_variant(spec: &RocketSpec, variant: Variant) -> Result<Rocket> {
             }),
         ))?;
     }
-    let (motor, nozzle_m) = motor(spec, variant.nozzle_exit)?;
+    let (motor, nozzle_m) = motor(spec, variant.notebook_motor, variant.nozzle_exit)?;
     let motor_radius = 0.5 * motor.diameter_m();
     let mount_length = motor.length_m().min(nozzle_m - spec.nose.length_m);
     let aft_tube = tube_at(nozzle_m - 1e-6);

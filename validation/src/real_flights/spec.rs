@@ -160,6 +160,25 @@ pub struct LogSpec {
     /// The columns the coast's drag is measured from, when the log has an accelerometer.
     #[serde(default)]
     pub coast: Option<CoastSpec>,
+    /// The log's accelerometer, integrated from the pad for the boost's top speed, when it has one.
+    #[serde(default)]
+    pub accelerometer: Option<AccelerometerSpec>,
+}
+
+/// An accelerometer's column, read from the pad through the boost.
+#[derive(Debug, Clone, Deserialize)]
+pub struct AccelerometerSpec {
+    /// Its time column's header, s (a Raven export times its accelerometer apart).
+    pub time_column: String,
+    /// The acceleration column's header.
+    pub column: String,
+    /// `g` (standard gravities) or `m/s2`.
+    pub unit: String,
+    /// `axial` (along the rocket: its integral is the speed along the axis) or `vertical` (a
+    /// flight computer's vertical acceleration: its integral is the vertical speed).
+    pub axis: String,
+    /// What it is.
+    pub what: String,
 }
 
 /// A satellite altitude above sea level against time.
@@ -190,6 +209,33 @@ pub struct CoastSpec {
     pub pressure_column: String,
     /// What the columns are.
     pub what: String,
+}
+
+/// The motor hpr's own flights fly in place of the notebook's.
+#[derive(Debug, Clone, Deserialize)]
+pub struct FlownMotorSpec {
+    /// Keys of [`RocketSpec::rocketpy_motor`] replaced (a `null` removes one).
+    pub replace: serde_json::Map<String, Value>,
+    /// Why, with the figures that say so.
+    pub why: String,
+}
+
+impl RocketSpec {
+    /// The motor definition hpr flies: the notebook's, or with `notebook` false its
+    /// [`FlownMotorSpec`] replacements applied.
+    pub fn motor_definition(&self, notebook: bool) -> Value {
+        let mut definition = self.rocketpy_motor.clone();
+        if let (false, Some(flown), Some(object)) = (notebook, &self.flown_motor, definition.as_object_mut()) {
+            for (key, value) in &flown.replace {
+                if value.is_null() {
+                    object.remove(key);
+                } else {
+                    object.insert(key.clone(), value.clone());
+                }
+            }
+        }
+        definition
+    }
 }
 
 /// One rocket.
@@ -227,6 +273,11 @@ pub struct RocketSpec {
     pub motor_diameter_m: f64,
     /// RocketPy's motor as the notebook makes it.
     pub rocketpy_motor: Value,
+    /// Where the notebook's motor is not the one the log shows flew: what hpr's own flights
+    /// change in it, and why (RocketPy's flights and the same-inputs comparison keep the
+    /// notebook's).
+    #[serde(default)]
+    pub flown_motor: Option<FlownMotorSpec>,
     /// The team's drag.
     pub drag: DragSpec,
     /// Site and rail.

@@ -63,9 +63,18 @@ const PAD_READING_S: f64 = 0.1;
 /// `None` where the log is too sparse.
 pub fn top_vertical_speed_from_altitude(log: &FlightLog) -> Option<f64> {
     let apogee_t = log.apogee()[0];
+    vertical_speeds_from_altitude(log)
+        .into_iter()
+        .filter(|s| s[0] <= apogee_t && s[1].abs() <= GLITCH_SPEED_M_S)
+        .map(|s| s[1])
+        .reduce(f64::max)
+}
+
+/// The log's vertical speed from its altitude at each sample whose window is full on both
+/// sides (a parabola fitted to one side and read at its end extrapolates): (time s, m/s).
+pub fn vertical_speeds_from_altitude(log: &FlightLog) -> Vec<[f64; 2]> {
     log.samples
         .iter()
-        .filter(|s| s[0] <= apogee_t)
         .filter_map(|&[t, _]| {
             let window: Vec<[f64; 2]> = log
                 .samples
@@ -73,14 +82,14 @@ pub fn top_vertical_speed_from_altitude(log: &FlightLog) -> Option<f64> {
                 .filter(|s| (s[0] - t).abs() <= SLOPE_HALF_WINDOW_S)
                 .map(|s| [s[0] - t, s[1]])
                 .collect();
-            // Both sides of the window filled: a parabola fitted to one side and read at its end
-            // (at the log's first sample, or its last) extrapolates.
             let spans_both = window.first().is_some_and(|s| s[0] <= -0.8 * SLOPE_HALF_WINDOW_S)
                 && window.last().is_some_and(|s| s[0] >= 0.8 * SLOPE_HALF_WINDOW_S);
-            (spans_both && window.len() >= SLOPE_MIN_SAMPLES).then(|| parabola_slope_at_zero(&window)).flatten()
+            (spans_both && window.len() >= SLOPE_MIN_SAMPLES)
+                .then(|| parabola_slope_at_zero(&window))
+                .flatten()
+                .map(|v| [t, v])
         })
-        .filter(|v| v.abs() <= GLITCH_SPEED_M_S)
-        .reduce(f64::max)
+        .collect()
 }
 
 /// The slope at x = 0 of the least-squares parabola through `points` (x, y): the normal
@@ -158,12 +167,20 @@ pub struct CoastDrag {
     /// `C_D` from the accelerometer, on the rocket's reference area. The log's speed is vertical,
     /// below the airspeed on a path that leans, so this is an upper bound.
     pub measured_cd: f64,
+    /// The power of the path's sine that takes `measured_cd` to the C_D along the path: 2 for an
+    /// axial accelerometer (the drag is read whole, the speed low by sin γ), 1 for a vertical
+    /// one (the drag's vertical part is read, low by sin γ as well).
+    pub path_sine_power: i32,
     /// The log's height there above sea level, m.
     pub height_m: f64,
 }
 
 /// The coast's drag coefficients from the log's accelerometer, speed and pressure, for a rocket
-/// of `coast_mass_kg` and `reference_area_m2` in `environment`'s air.
+/// of `coast_mass_kg` and `reference_area_m2` in `environment`'s air. An axial accelerometer
+/// zeroed on the pad reads the drag over the mass less `g sin θ_rail`; a vertical acceleration
+/// is gravity and the drag's vertical part, gravity taken as
+/// the environment's (the instrument's own offset, a tenth of a m/s² on Halcyon's near its
+/// apogee, stays in: the coast is read above 100 m/s, where the drag is ten times that).
 pub fn coast_drag(
     spec: &RocketSpec,
     environment: &Environment,
@@ -174,11 +191,32 @@ pub fn coast_drag(
     let Some(coast) = &log.coast else { return Ok(Vec::new()) };
     let text = read_text(&rocketpy_data_dir().join(&log.file))?;
     let column = |name: &str| read_column(&text, &log.file, &log.time_column, name, 1);
-    let (acceleration, speed, pressure) =
-        (column(&coast.acceleration_column)?, column(&coast.speed_column)?, column(&coast.pressure_column)?);
-    let height = column(&log.altitude_column)?;
-    let Some(&[top_t, _]) = speed.iter().max_by(|a, b| a[1].total_cmp(&b[1])) else { return Ok(Vec::new()) };
-    let pad_reading = STANDARD_GRAVITY_M_S2 * spec.launch.inclination_deg.to_radians().sin();
+    let acceleration = column(&coast.acceleration_column)?;
+    let altitude = super::log::read(log)?;
+    let speed = match &coast.speed_column {
+        Some(name) => column(name)?,
+        None => vertical_speeds_from_altitude(&altitude),
+    };
+    let pressure = coast.pressure_column.as_deref().map(column).transpose()?;
+    let vertical = coast.axis.as_deref() == Some("vertical");
+    // What the accelerometer reads with no drag: gravity's vertical part, or on the pad's axis.
+    let drag_free_reading = |height_above_pad_m: f64| -> Result<f64> {
+        if vertical {
+            let context = hpr_api::GravityContext {
+                site: environment.site(),
+                position_enu_m: hpr_api::Vector3::new(0.0, 0.0, height_above_pad_m),
+            };
+            Ok(environment.gravity().acceleration_enu_m_s2(&context)?.z)
+        } else {
+            Ok(-STANDARD_GRAVITY_M_S2 * spec.launch.inclination_deg.to_radians().sin())
+        }
+    };
+    let ascent_end = altitude.apogee()[0];
+    let Some(&[top_t, _]) =
+        speed.iter().filter(|s| s[0] <= ascent_end && s[1] <= GLITCH_SPEED_M_S).max_by(|a, b| a[1].total_cmp(&b[1]))
+    else {
+        return Ok(Vec::new());
+    };
     let mut out = Vec::new();
     let mut t = (top_t + 0.5).ceil();
     loop {
@@ -189,11 +227,19 @@ pub fn coast_drag(
         // The accelerometer averaged over half a second, as its noise is the largest.
         let window: Vec<f64> = acceleration.iter().filter(|s| (s[0] - t).abs() <= 0.25).map(|s| s[1]).collect();
         let a = window.iter().sum::<f64>() / window.len().max(1) as f64;
-        let height_m = spec.launch.elevation_m + value_at(&height, t);
-        let temperature_k = environment.atmosphere().air(&AtmosphereContext { height_m })?.temperature_k;
-        let (mach, measured_cd) =
-            coast_cd(coast_mass_kg, a + pad_reading, value_at(&pressure, t), temperature_k, v, reference_area_m2);
-        out.push(CoastDrag { time_s: t, mach, measured_cd, height_m });
+        let above_pad_m = value_at(&altitude.samples, t);
+        let height_m = spec.launch.elevation_m + above_pad_m;
+        let air = environment.atmosphere().air(&AtmosphereContext { height_m })?;
+        let pressure_pa = pressure.as_ref().map_or(air.pressure_pa, |p| value_at(p, t));
+        let (mach, measured_cd) = coast_cd(
+            coast_mass_kg,
+            a - drag_free_reading(above_pad_m)?,
+            pressure_pa,
+            air.temperature_k,
+            v,
+            reference_area_m2,
+        );
+        out.push(CoastDrag { time_s: t, mach, measured_cd, path_sine_power: if vertical { 1 } else { 2 }, height_m });
         t += 1.0;
     }
     Ok(out)

@@ -131,10 +131,11 @@ impl CoastRow {
         self.measured.mach / self.path_sine
     }
 
-    /// The accelerometer's C_D with the airspeed along hpr's path: the drag over ½ρv²A is
-    /// smaller by the square of the speed's ratio.
+    /// The accelerometer's C_D with the airspeed along hpr's path: over ½ρv²A with the airspeed
+    /// in place of the vertical speed it is smaller by the square of their ratio, and where the
+    /// accelerometer reads only the drag's vertical part, larger by that ratio once.
     pub fn path_cd(&self) -> f64 {
-        self.measured.measured_cd * self.path_sine * self.path_sine
+        self.measured.measured_cd * self.path_sine.powi(self.measured.path_sine_power)
     }
 
     /// hpr's C_D0 on the path with a smooth surface's friction and Hoerner's base in place of
@@ -487,7 +488,7 @@ fn boost_and_coast(out: &mut String, rows: &[RocketRow]) {
         );
     }
     let _ = writeln!(out, "\n### The coast's drag, from the accelerometer\n");
-    let _ = writeln!(out, "On the coast an accelerometer zeroed on the pad reads the drag over the mass less its pad reading g sin θ_rail, so C_D = m (−a − g sin θ_rail) / (½ ρ v² A_ref), with the mass hpr flies after burnout, ρ from the log's static pressure and the day's temperature, and the log's speed. That speed is vertical, below the airspeed on a leaning path, so that C_D is an upper bound (and the Mach number a lower one); divided by the sine of hpr's own flight-path angle at that time (sin γ, hpr's vertical speed over its airspeed), the speed is the airspeed along hpr's path, and the C_D falls by sin² γ. hpr's C_D0 and its terms are at the Mach number along the path, coasting, in the day's air at the log's height; \"smooth\" is its friction with every surface hydraulically smooth (no roughness); Hoerner's base is 0.029 (d_base/d)³/√C_Df (Fluid-Dynamic Drag, 1965, ch. 3) with C_Df the smooth body's friction without its fins, and the last column is hpr's C_D0 with those two in place of its friction and base. The team's C_D is at the vertical speed's Mach number.\n");
+    let _ = writeln!(out, "On the coast an accelerometer zeroed on the pad reads the drag over the mass less its pad reading g sin θ_rail, so C_D = m (−a − g sin θ_rail) / (½ ρ v² A_ref), with the mass hpr flies after burnout, ρ from the log's static pressure (else the day's air's at the log's height) and the day's temperature, and the log's speed. That speed is vertical, below the airspeed on a leaning path, so that C_D is an upper bound (and the Mach number a lower one); divided by the sine of hpr's own flight-path angle at that time (sin γ, hpr's vertical speed over its airspeed), the speed is the airspeed along hpr's path, and the C_D falls by sin² γ. A flight computer's vertical acceleration a_z (Halcyon's) is gravity and the drag's vertical part: C_D = m (−a_z − g) / (½ ρ v² A_ref) with g as it reads at apogee (where the drag's vertical part is nought) and the vertical speed from the altitude, an upper bound that falls by sin γ along the path. hpr's C_D0 and its terms are at the Mach number along the path, coasting, in the day's air at the log's height; \"smooth\" is its friction with every surface hydraulically smooth (no roughness); Hoerner's base is 0.029 (d_base/d)³/√C_Df (Fluid-Dynamic Drag, 1965, ch. 3) with C_Df the smooth body's friction without its fins, and the last column is hpr's C_D0 with those two in place of its friction and base. The team's C_D is at the vertical speed's Mach number.\n");
     let _ = writeln!(out, "| rocket | time (s) | Mach, vertical | C_D, vertical speed (at most) | sin γ, hpr | Mach on the path | C_D on the path | hpr's C_D0 | friction | friction, smooth | base | base, Hoerner | fin pressure | buttons | team's C_D | smooth, Hoerner's base |");
     let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {

@@ -201,12 +201,18 @@ pub struct SatelliteSpec {
 /// A log's accelerometer, speed and static pressure, read on the coast.
 #[derive(Debug, Clone, Deserialize)]
 pub struct CoastSpec {
-    /// Acceleration along the rocket's axis less the accelerometer's reading on the pad, m/s².
+    /// The acceleration column, m/s²: along the rocket's axis less the accelerometer's reading
+    /// on the pad, or (with `axis` `vertical`) a flight computer's vertical acceleration.
     pub acceleration_column: String,
-    /// The speed column, m/s.
-    pub speed_column: String,
-    /// Static pressure, Pa.
-    pub pressure_column: String,
+    /// `axial` (the default) or `vertical`.
+    #[serde(default)]
+    pub axis: Option<String>,
+    /// The vertical speed column, m/s; without one, the speed from the altitude (a local fit).
+    #[serde(default)]
+    pub speed_column: Option<String>,
+    /// Static pressure, Pa; without one, the day's air's pressure at the log's height.
+    #[serde(default)]
+    pub pressure_column: Option<String>,
     /// What the columns are.
     pub what: String,
 }

@@ -160,6 +160,25 @@ pub struct LogSpec {
     /// The columns the coast's drag is measured from, when the log has an accelerometer.
     #[serde(default)]
     pub coast: Option<CoastSpec>,
+    /// The log's accelerometer, integrated from the pad for the boost's top speed, when it has one.
+    #[serde(default)]
+    pub accelerometer: Option<AccelerometerSpec>,
+}
+
+/// An accelerometer's column, read from the pad through the boost.
+#[derive(Debug, Clone, Deserialize)]
+pub struct AccelerometerSpec {
+    /// Its time column's header, s (a Raven export times its accelerometer apart).
+    pub time_column: String,
+    /// The acceleration column's header.
+    pub column: String,
+    /// `g` (standard gravities) or `m/s2`.
+    pub unit: String,
+    /// `axial` (along the rocket: its integral is the speed along the axis) or `vertical` (a
+    /// flight computer's vertical acceleration: its integral is the vertical speed).
+    pub axis: String,
+    /// What it is.
+    pub what: String,
 }
 
 /// A satellite altitude above sea level against time.
@@ -182,14 +201,47 @@ pub struct SatelliteSpec {
 /// A log's accelerometer, speed and static pressure, read on the coast.
 #[derive(Debug, Clone, Deserialize)]
 pub struct CoastSpec {
-    /// Acceleration along the rocket's axis less the accelerometer's reading on the pad, m/s².
+    /// The acceleration column, m/s²: along the rocket's axis less the accelerometer's reading
+    /// on the pad, or (with `axis` `vertical`) a flight computer's vertical acceleration.
     pub acceleration_column: String,
-    /// The speed column, m/s.
-    pub speed_column: String,
-    /// Static pressure, Pa.
-    pub pressure_column: String,
+    /// `axial` (the default) or `vertical`.
+    #[serde(default)]
+    pub axis: Option<String>,
+    /// The vertical speed column, m/s; without one, the speed from the altitude (a local fit).
+    #[serde(default)]
+    pub speed_column: Option<String>,
+    /// Static pressure, Pa; without one, the day's air's pressure at the log's height.
+    #[serde(default)]
+    pub pressure_column: Option<String>,
     /// What the columns are.
     pub what: String,
+}
+
+/// The motor hpr's own flights fly in place of the notebook's.
+#[derive(Debug, Clone, Deserialize)]
+pub struct FlownMotorSpec {
+    /// Keys of [`RocketSpec::rocketpy_motor`] replaced (a `null` removes one).
+    pub replace: serde_json::Map<String, Value>,
+    /// Why, with the figures that say so.
+    pub why: String,
+}
+
+impl RocketSpec {
+    /// The motor definition hpr flies: the notebook's, or with `notebook` false its
+    /// [`FlownMotorSpec`] replacements applied.
+    pub fn motor_definition(&self, notebook: bool) -> Value {
+        let mut definition = self.rocketpy_motor.clone();
+        if let (false, Some(flown), Some(object)) = (notebook, &self.flown_motor, definition.as_object_mut()) {
+            for (key, value) in &flown.replace {
+                if value.is_null() {
+                    object.remove(key);
+                } else {
+                    object.insert(key.clone(), value.clone());
+                }
+            }
+        }
+        definition
+    }
 }
 
 /// One rocket.
@@ -227,6 +279,11 @@ pub struct RocketSpec {
     pub motor_diameter_m: f64,
     /// RocketPy's motor as the notebook makes it.
     pub rocketpy_motor: Value,
+    /// Where the notebook's motor is not the one the log shows flew: what hpr's own flights
+    /// change in it, and why (RocketPy's flights and the same-inputs comparison keep the
+    /// notebook's).
+    #[serde(default)]
+    pub flown_motor: Option<FlownMotorSpec>,
     /// The team's drag.
     pub drag: DragSpec,
     /// Site and rail.

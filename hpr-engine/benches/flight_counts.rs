@@ -3,13 +3,16 @@
 //! difference in flights, is the cost of one flight with the start-up taken out.
 //! `scripts/instructions-per-flight.sh` does that for the Performance chapter's cases.
 //!
-//!     flight_counts CASE N [terminal]
+//!     flight_counts CASE N [terminal] [unscattered] [threads:T]
 //!
 //! CASE is one of `support::Case`'s (`calisto`, `calisto-recorded`, `interval:S`, `main:A`,
 //! `tubes:K`), flown N times, or `mc`: a Monte Carlo of N dispersed Calisto flights as
-//! `validation/rocketpy/speed_ratio_mc.py` flies it, on one thread. `terminal` flies the descent
-//! at the terminal velocity (`DescentModel::Terminal`). Under `cargo bench` (no arguments of its
-//! own) it flies Calisto once.
+//! `validation/rocketpy/speed_ratio_mc.py` flies it, on one thread (on T with `threads:T`, on
+//! every core with `threads:0`, to time it with `/usr/bin/time` and see both cores busy).
+//! `unscattered` flies that run with nothing scattered (each flight its nominal one, through the
+//! same path), so the difference is what scattering costs a flight. `terminal` flies the descent
+//! at the terminal velocity (`DescentModel::Terminal`). Under
+//! `cargo bench` (no arguments of its own) it flies Calisto once.
 
 mod support;
 
@@ -21,7 +24,10 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with("--")).collect();
     let what = args.first().map(String::as_str).unwrap_or("calisto");
     let count: usize = args.get(1).and_then(|n| n.parse().ok()).unwrap_or(1);
-    let terminal = args.get(2).map(String::as_str) == Some("terminal");
+    let terminal = args.iter().skip(2).any(|a| a == "terminal");
+    let unscattered = args.iter().skip(2).any(|a| a == "unscattered");
+    let threads: usize =
+        args.iter().skip(2).find_map(|a| a.strip_prefix("threads:")).map_or(1, |t| t.parse().expect("threads:T"));
     if what == "mc" {
         let (rocket, environment, mut options) = support::calisto();
         if terminal {
@@ -30,7 +36,8 @@ fn main() {
         let flight = FlightOptions { rail_exit: RailExit::AftGuide, ..options };
         let site = environment.with_constant_wind(5.0, 270.0).expect("the wind");
         let mc = MonteCarloOptions { runs: count, seed: 2026, dispersion: support::speed_ratio_dispersion(), flight };
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a pool");
+        let mc = if unscattered { MonteCarloOptions { dispersion: Default::default(), ..mc } } else { mc };
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a pool");
         let run = pool.install(|| MonteCarlo::run(&rocket, &site, 5.2, &mc)).expect("the run flies");
         std::hint::black_box(run);
         return;

@@ -5,7 +5,11 @@
 //! (1,000, 10,000 and 100,000 dispersed Calisto flights on all cores), with the constant of the
 //! straight line through them. The book's Performance chapter quotes what it prints:
 //!
-//!     cargo bench -p hpr-engine --bench cost_growth
+//!     cargo bench -p hpr-engine --bench cost_growth [-- mc]
+//!
+//! (`mc`: the Monte Carlo runs alone). Beside each run's wall time it prints the CPU time its
+//! threads took (the process's, from `/proc/self/stat`) and how many cores that kept busy: on a
+//! shared machine the wall time is the load's as much as the run's, the CPU time much less so.
 //!
 //! Each single-flight figure is the median of 9 timings of a batch of flights (about 0.2 s each);
 //! the instruction counts the chapter sets beside them come from
@@ -52,6 +56,15 @@ fn main() {
         return;
     }
     println!("load average before: {}", support::load_average());
+    if !std::env::args().skip(1).any(|a| a == "mc") {
+        single_flights();
+    }
+    monte_carlo_runs();
+    println!("load average after: {}", support::load_average());
+}
+
+/// How one flight's time grows with its duration, its components and its recording.
+fn single_flights() {
     println!("-- per flight against its duration (Calisto's main, summary only)");
     for area in ["2.5", "5", "10", "20", "40"] {
         for (terminal, how) in [(false, "integrated"), (true, "terminal")] {
@@ -68,6 +81,10 @@ fn main() {
     for interval in ["1", "0.1", "0.01", "0.001"] {
         row(&format!("a row every {interval} s"), &format!("interval:{interval}"), false);
     }
+}
+
+/// A Monte Carlo run's time against its runs, and the straight line through them.
+fn monte_carlo_runs() {
     println!("-- a Monte Carlo run against its runs (dispersed Calisto, all cores)");
     let (rocket, environment, options) = support::calisto();
     let site = environment.with_constant_wind(5.0, 270.0).expect("the wind");
@@ -80,18 +97,28 @@ fn main() {
             dispersion: support::speed_ratio_dispersion(),
             flight: flight.clone(),
         };
-        let start = Instant::now();
+        let (start, cpu_start_s) = (Instant::now(), support::process_cpu_s());
         let run = MonteCarlo::run(&rocket, &site, 5.2, &mc).expect("the run flies");
         let total_s = start.elapsed().as_secs_f64();
+        let cpu_s = support::process_cpu_s() - cpu_start_s;
         std::hint::black_box(run);
         println!(
-            "{runs:>7} runs  {total_s:>8.2} s  {:>7.3} ms a flight  (load {})",
+            "{runs:>7} runs  {total_s:>8.2} s  {:>7.3} ms a flight  CPU {cpu_s:>8.2} s  {:>7.3} ms a flight  {:.2} cores busy  (load {})",
             1e3 * total_s / runs as f64,
+            1e3 * cpu_s / runs as f64,
+            cpu_s / total_s,
             support::load_average()
         );
-        points.push((runs as f64, total_s));
+        points.push((runs as f64, total_s, cpu_s));
     }
-    // The least-squares line through the three: time = fixed + per_flight × runs.
+    let wall: Vec<(f64, f64)> = points.iter().map(|&(runs, wall_s, _)| (runs, wall_s)).collect();
+    let cpu: Vec<(f64, f64)> = points.iter().map(|&(runs, _, cpu_s)| (runs, cpu_s)).collect();
+    print_line("wall", &wall);
+    print_line("CPU", &cpu);
+}
+
+/// The least-squares line through `points` (runs, seconds): time = fixed + per_flight × runs.
+fn print_line(what: &str, points: &[(f64, f64)]) {
     let n = points.len() as f64;
     let (sx, sy) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| (a + x, b + y));
     let (mx, my) = (sx / n, sy / n);
@@ -101,10 +128,9 @@ fn main() {
     let fixed_s = my - per_flight_s * mx;
     let worst = points.iter().map(|(x, y)| ((fixed_s + per_flight_s * x) - y).abs() / y).fold(0.0, f64::max);
     println!(
-        "line: {fixed_s:.3} s + {:.4} ms × runs (worst point {:.1}% off the line), {} cores",
+        "{what} line: {fixed_s:.3} s + {:.4} ms × runs (worst point {:.1}% off the line), {} threads",
         1e3 * per_flight_s,
         100.0 * worst,
         rayon::current_num_threads()
     );
-    println!("load average after: {}", support::load_average());
 }

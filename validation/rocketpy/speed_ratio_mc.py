@@ -12,6 +12,10 @@ package (here, in --hpr-python or in a known environment, as speed_ratio.py look
 `hpr mc DESIGN --runs N ...` with the flags its `--help` offers, the whole process timed (start-up
 included). hpr spreads its flights over the machine's cores; RocketPy's is timed serially, as it
 runs by default. RocketPy's side runs time_rocketpy_mc.py in validation/rocketpy/.venv.
+
+Beside each wall time it prints the CPU time the side took (every thread of hpr's process; the
+`hpr mc` child's), how many cores hpr kept busy, and what its CPU time comes to on idle cores: on
+a shared machine the wall time moves with the load, the CPU time much less.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ import importlib.util
 import json
 import os
 import re
+import resource
 import subprocess
 import sys
 import tempfile
@@ -50,7 +55,7 @@ def time_hpr_package(flights: int) -> dict:
         32.990254, -106.974998, 1400.0, wind_speed_m_s=5.0, wind_from_deg=270.0, gravity="vertical_taylor"
     )
     table = hpr.DragTable.from_csv(str(power_off), power_on=str(power_on))
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     run = hpr.MonteCarlo(
         rocket,
         site,
@@ -63,11 +68,15 @@ def time_hpr_package(flights: int) -> dict:
         **SHARED_DISPERSION,
     )
     total_s = time.perf_counter() - start
+    # Every thread's CPU time in this process: the flights' work, whatever share of the cores
+    # the machine's load left the run.
+    cpu_s = time.process_time() - cpu_start
     return {
         "tool": "hpr (Python package)",
         "flights": flights,
         "flown": int(run.flown),
         "total_s": total_s,
+        "cpu_s": cpu_s,
         "per_flight_s": total_s / flights,
         "how": "hpr.MonteCarlo(...) whole, over all cores",
     }
@@ -134,9 +143,11 @@ def time_hpr_cli(binary: Path, flights: int) -> dict | None:
             flag = next((f for f in flags if f in offered), None)
             if flag is not None:
                 command += [flag, {"POWER_OFF": str(power_off), "POWER_ON": str(power_on)}.get(value, value)]
-        start = time.perf_counter()
+        start, children_before = time.perf_counter(), resource.getrusage(resource.RUSAGE_CHILDREN)
         done = subprocess.run(command, capture_output=True, text=True, check=False)
         total_s = time.perf_counter() - start
+        children = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu_s = (children.ru_utime + children.ru_stime) - (children_before.ru_utime + children_before.ru_stime)
     if done.returncode != 0:
         print(f"`{' '.join(command)}` failed: {done.stderr.strip()[:300]}", file=sys.stderr)
         return None
@@ -147,6 +158,7 @@ def time_hpr_cli(binary: Path, flights: int) -> dict | None:
         "tool": "hpr (command line)",
         "flights": flights,
         "total_s": total_s,
+        "cpu_s": cpu_s,
         "per_flight_s": total_s / flights,
         "how": how,
     }
@@ -190,14 +202,24 @@ def main() -> int:
     rocketpy_result = time_rocketpy(args.rocketpy_flights)
     hpr_ms = hpr_result["per_flight_s"] * 1e3
     rocketpy_ms = rocketpy_result["per_flight_s"] * 1e3
+    hpr_cpu_ms = hpr_result["cpu_s"] / hpr_result["flights"] * 1e3
+    rocketpy_cpu_ms = rocketpy_result["cpu_s"] / rocketpy_result["flights"] * 1e3
+    cores = os.cpu_count() or 1
     print(
         f"hpr:      {hpr_ms:10.4f} ms per dispersed flight ({hpr_result['flights']} flights in {hpr_result['total_s']:.2f} s; {hpr_result['how']})"
+    )
+    print(
+        f"          {hpr_cpu_ms:10.4f} ms of CPU per flight ({hpr_result['cpu_s']:.2f} s of CPU, "
+        f"{hpr_result['cpu_s'] / hpr_result['total_s']:.2f} of {cores} cores busy; "
+        f"{hpr_result['cpu_s'] / cores:.2f} s on {cores} idle cores)"
     )
     print(
         f"RocketPy: {rocketpy_ms:10.1f} ms per dispersed flight ({rocketpy_result['flights']} flights in "
         f"{rocketpy_result['total_s']:.1f} s; RocketPy {rocketpy_result['version']} MonteCarlo.simulate, serial)"
     )
+    print(f"          {rocketpy_cpu_ms:10.1f} ms of CPU per flight ({rocketpy_result['cpu_s']:.1f} s of CPU)")
     print(f"ratio:    hpr is {rocketpy_ms / hpr_ms:.0f} times faster per dispersed flight")
+    print(f"          {rocketpy_cpu_ms / hpr_cpu_ms:.0f} times less CPU per dispersed flight")
     # The machine is shared: a timing means little without the load it was taken under.
     print("load:     {:.2f} {:.2f} {:.2f} (1, 5, 15 min) after the run".format(*os.getloadavg()))
     return 0

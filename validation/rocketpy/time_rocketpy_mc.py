@@ -204,9 +204,11 @@ def main() -> int:
         scratch = args.keep or Path(temporary)
         scratch.mkdir(parents=True, exist_ok=True)
         monte_carlo = build_monte_carlo(str(Path(scratch) / "calisto"))
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         monte_carlo.simulate(number_of_simulations=args.flights, append=False, parallel=False)
         total_s = time.perf_counter() - start
+        # This process's own CPU time (serial: one core), which the machine's load moves less.
+        cpu_s = time.process_time() - cpu_start
         flown = len(monte_carlo.results.get("apogee", [])) if monte_carlo.results else 0
         errors_file = Path(scratch) / "calisto.errors.txt"
         failed = sum(1 for line in errors_file.read_text().splitlines() if line.strip()) if errors_file.exists() else 0
@@ -228,6 +230,7 @@ def main() -> int:
                     "flown": flown,
                     "total_s": total_s,
                     "per_flight_s": per_flight_s,
+                    "cpu_s": cpu_s,
                     "dispersion": DISPERSION,
                     "mapping": MAPPING,
                 }

@@ -131,6 +131,17 @@ pub fn load_average() -> String {
         .unwrap_or_else(|_| "unknown".into())
 }
 
+/// The CPU time this process's threads have taken so far, s (user and system, from
+/// `/proc/self/stat`'s 14th and 15th fields, in Linux's fixed 100 ticks a second); NaN where
+/// that can't be read.
+pub fn process_cpu_s() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else { return f64::NAN };
+    // The command name (field 2) may hold spaces; the fields after its closing parenthesis don't.
+    let fields: Vec<&str> = stat.rsplit_once(')').map_or("", |(_, rest)| rest).split_whitespace().collect();
+    let ticks = |field: usize| fields.get(field - 3).and_then(|t| t.parse::<f64>().ok()).unwrap_or(f64::NAN);
+    (ticks(14) + ticks(15)) / 100.0
+}
+
 /// One flight the cost benches fly again and again, by name: `calisto` (its summary alone, as a
 /// Monte Carlo flies it), `calisto-recorded` (every step's row), `interval:S` (Calisto recorded
 /// every S seconds), `main:A` (Calisto's summary with a main of A m²) and `tubes:K` (the first

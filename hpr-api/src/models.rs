@@ -91,6 +91,14 @@ pub trait Wind: Debug + Send + Sync {
     /// The air's velocity in the launch site's east-north-up frame, m/s: the way the air moves,
     /// so a wind from the west has a positive east component.
     fn velocity_enu_m_s(&self, context: &WindContext) -> Result<Vector3>;
+
+    /// The velocity [`Wind::velocity_enu_m_s`] gives, when the model gives the same one at every
+    /// height and time, so what wraps it (a Monte Carlo flight's scaled and turned wind) may
+    /// work its own out once instead of at every question. `None` by default: the model is
+    /// asked at every height and time.
+    fn steady_velocity_enu_m_s(&self) -> Option<Vector3> {
+        None
+    }
 }
 
 /// What a [`Gravity`] is asked.

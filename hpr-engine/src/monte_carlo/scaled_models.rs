@@ -30,13 +30,17 @@ impl Drag for ScaledDrag {
 /// A wind's velocity times a factor and turned clockwise (seen from above) by an angle, so the
 /// direction it blows from turns by the same angle. It is saved as the wind, the factor and the
 /// angle; the turn's sine and cosine are worked out once, when it is made (a flight asks its
-/// wind six times a step, and they were a tenth of a dispersed flight).
+/// wind six times a step, and they were a tenth of a dispersed flight), and so is the velocity
+/// itself of a wind steady in height and time (the call through to it and the turn were 2% of
+/// a dispersed flight in a constant wind).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(from = "DispersedWindSpec", into = "DispersedWindSpec")]
 pub struct DispersedWind {
     spec: DispersedWindSpec,
     turn_sin: f64,
     turn_cos: f64,
+    /// The velocity, when the wind dispersed is steady.
+    steady: Option<Vector3>,
 }
 
 /// What a dispersed wind is made of, as it is saved.
@@ -58,10 +62,22 @@ impl DispersedWind {
     }
 }
 
+impl DispersedWind {
+    /// The wind dispersed's velocity `v` scaled and turned.
+    fn turned(&self, v: Vector3) -> Vector3 {
+        // A clockwise turn by θ of (east, north): east' = e cos θ + n sin θ, north' = −e sin θ + n cos θ.
+        let (sin, cos) = (self.turn_sin, self.turn_cos);
+        self.spec.speed_scale * Vector3::new(v.x * cos + v.y * sin, -v.x * sin + v.y * cos, v.z)
+    }
+}
+
 impl From<DispersedWindSpec> for DispersedWind {
     fn from(spec: DispersedWindSpec) -> Self {
         let (turn_sin, turn_cos) = spec.turn_deg.to_radians().sin_cos();
-        Self { spec, turn_sin, turn_cos }
+        let steady = spec.inner.steady_velocity_enu_m_s();
+        let mut wind = Self { spec, turn_sin, turn_cos, steady: None };
+        wind.steady = steady.map(|v| wind.turned(v));
+        wind
     }
 }
 
@@ -74,10 +90,14 @@ impl From<DispersedWind> for DispersedWindSpec {
 #[typetag::serde(name = "dispersed_wind")]
 impl Wind for DispersedWind {
     fn velocity_enu_m_s(&self, context: &WindContext) -> Result<Vector3> {
-        let v = self.spec.inner.velocity_enu_m_s(context)?;
-        // A clockwise turn by θ of (east, north): east' = e cos θ + n sin θ, north' = −e sin θ + n cos θ.
-        let (sin, cos) = (self.turn_sin, self.turn_cos);
-        Ok(self.spec.speed_scale * Vector3::new(v.x * cos + v.y * sin, -v.x * sin + v.y * cos, v.z))
+        match self.steady {
+            Some(velocity) => Ok(velocity),
+            None => Ok(self.turned(self.spec.inner.velocity_enu_m_s(context)?)),
+        }
+    }
+
+    fn steady_velocity_enu_m_s(&self) -> Option<Vector3> {
+        self.steady
     }
 }
 
@@ -109,5 +129,38 @@ mod tests {
         assert!(saved.get("turn_sin").is_none(), "{saved}");
         let read: Box<dyn Wind> = serde_json::from_value(saved).unwrap();
         assert_eq!(read.velocity_enu_m_s(&context).unwrap(), v);
+    }
+
+    /// A wind asked at every question: the one it wraps, with its steadiness hidden.
+    #[derive(Debug, Serialize, Deserialize)]
+    struct AskedEveryTime {
+        inner: Arc<dyn Wind>,
+    }
+
+    #[typetag::serde(name = "test_asked_every_time")]
+    impl Wind for AskedEveryTime {
+        fn velocity_enu_m_s(&self, context: &WindContext) -> Result<Vector3> {
+            self.inner.velocity_enu_m_s(context)
+        }
+    }
+
+    #[test]
+    fn a_steady_wind_dispersed_once_is_the_same_bit_for_bit_as_asked_each_time() {
+        for (speed_m_s, from_deg) in [(5.0, 270.0), (3.7, 12.5), (0.0, 0.0), (11.0, 181.0)] {
+            let steady: Arc<dyn Wind> = Arc::new(hpr_models::wind::ConstantWind::new(speed_m_s, from_deg).unwrap());
+            let asked: Arc<dyn Wind> = Arc::new(AskedEveryTime { inner: steady.clone() });
+            for (scale, turn_deg) in [(1.0, 0.0), (1.23, -7.5), (0.61, 33.0), (1.0, 180.0)] {
+                let once = DispersedWind::new(steady.clone(), scale, turn_deg);
+                let each = DispersedWind::new(asked.clone(), scale, turn_deg);
+                assert!(once.steady.is_some() && each.steady.is_none());
+                assert_eq!(once.steady_velocity_enu_m_s(), once.steady);
+                for height_m in [1400.0, 2500.0, 9000.0] {
+                    let context = WindContext { time_s: 0.5 * height_m, height_m, ground_elevation_m: 1400.0 };
+                    let (a, b) = (once.velocity_enu_m_s(&context).unwrap(), each.velocity_enu_m_s(&context).unwrap());
+                    let bits = |v: Vector3| [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()];
+                    assert_eq!(bits(a), bits(b), "{speed_m_s} m/s from {from_deg}, x{scale} turned {turn_deg}");
+                }
+            }
+        }
     }
 }

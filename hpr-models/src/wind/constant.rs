@@ -85,6 +85,10 @@ impl Wind for ConstantWind {
     fn velocity_enu_m_s(&self, _context: &WindContext) -> Result<Vector3> {
         Ok(self.velocity_enu_m_s)
     }
+
+    fn steady_velocity_enu_m_s(&self) -> Option<Vector3> {
+        Some(self.velocity_enu_m_s)
+    }
 }
 
 #[cfg(test)]
@@ -98,6 +102,7 @@ mod tests {
             let context = WindContext { time_s: 3.0, height_m, ground_elevation_m: 1_400.0 };
             let velocity = wind.velocity_enu_m_s(&context).unwrap();
             assert!((velocity.x - 5.0).abs() < 1e-12 && velocity.y.abs() < 1e-12);
+            assert_eq!(wind.steady_velocity_enu_m_s(), Some(velocity));
         }
         let calm =
             ConstantWind::calm().velocity_enu_m_s(&WindContext { time_s: 0.0, height_m: 0.0, ground_elevation_m: 0.0 });

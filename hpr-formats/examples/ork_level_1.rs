@@ -45,7 +45,7 @@ pub fn report() -> hpr_api::Result<String> {
         flight.max_speed_m_s(),
         flight.landing().descent_rate_m_s
     );
-    let _ = writeln!(out, "notes: {}", if rocket.notes().is_empty() { "none" } else { "" });
+    let _ = writeln!(out, "notes:{}", if rocket.notes().is_empty() { " none" } else { "" });
     for note in rocket.notes() {
         let _ = writeln!(out, "  - {note}");
     }

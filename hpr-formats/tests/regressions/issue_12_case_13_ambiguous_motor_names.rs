@@ -63,3 +63,16 @@ fn a_curves_file_name_flies_that_curve_from_the_catalogue() {
     let missing = hpr_formats::from_file::motor_from_name_or_file("no_such_motor.eng", None).unwrap_err();
     assert!(missing.to_string().contains("no_such_motor.eng"), "{missing}");
 }
+
+#[test]
+fn an_ork_motor_without_a_catalogue_digest_says_which_curve_it_flies() {
+    hpr_models::link();
+    // The level 1 guide's H128W has no digest; AeroTech's H128W is an `.eng` and an `.rse` curve.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/fixtures/ork/guides/level-1.ork");
+    let design = hpr_formats::from_file::rocket_from_file(path, &Default::default()).unwrap();
+    let expected = find_entry_for_design("AeroTech", "H128W", None).unwrap().1.unwrap();
+    let notes = design.rocket.notes();
+    let note = notes.iter().find(|note| note.contains("fits 2 curves")).unwrap_or_else(|| panic!("{notes:?}"));
+    assert!(note.ends_with(&expected), "{note}");
+    assert!(note.contains("motor `AeroTech H128W` fits 2 curves of AeroTech H128W: took "), "{note}");
+}

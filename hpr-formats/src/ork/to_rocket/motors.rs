@@ -50,10 +50,15 @@ pub(super) fn add_motors(
                 &ork_motor.designation,
                 ork_motor.digest.as_deref(),
             ) {
-                // The choice among a motor's curves is not noted here yet: the book's
-                // recorded reads of OpenRocket's examples would all move (issue 12, case 13).
-                Ok((entry, _choice)) => Motor::new(Arc::new(entry.motor().clone()), ork_motor.delay_s)?
-                    .with_catalog_name(format!("{} {}", ork_motor.manufacturer, ork_motor.designation)),
+                Ok((entry, choice)) => {
+                    // A name that fits several curves of its motor says which was flown, as
+                    // `hpr sim --motor` does: the file's digest named none of the catalogue's.
+                    if let Some(choice) = choice {
+                        builder.note(format!("{}: {choice}", where_(component)));
+                    }
+                    Motor::new(Arc::new(entry.motor().clone()), ork_motor.delay_s)?
+                        .with_catalog_name(format!("{} {}", ork_motor.manufacturer, ork_motor.designation))
+                }
                 Err(error) => {
                     missing.push(format!("{} {}", ork_motor.manufacturer, ork_motor.designation));
                     first_error.get_or_insert(error.to_string());

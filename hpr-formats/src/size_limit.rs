@@ -25,6 +25,8 @@ pub enum InputKind {
     DragTable,
     /// The entries of an `.hprz` archive, unpacked, all together.
     ArchiveEntries,
+    /// A site file (`hpr sim --site`: the site, rail and models, JSON or TOML).
+    Site,
 }
 
 impl InputKind {
@@ -35,6 +37,7 @@ impl InputKind {
             Self::Motor => 64 * MIB,
             Self::DragTable => 16 * MIB,
             Self::ArchiveEntries => 64 * MIB,
+            Self::Site => MIB,
         }
     }
 
@@ -45,6 +48,7 @@ impl InputKind {
             Self::Motor => "a motor file",
             Self::DragTable => "a drag table",
             Self::ArchiveEntries => "an archive's entries unpacked together",
+            Self::Site => "a site file",
         }
     }
 

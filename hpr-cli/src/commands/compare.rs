@@ -45,7 +45,7 @@ pub fn run(args: &CompareArgs) -> Result<String> {
         altitude_unit: args.altitude_unit.clone(),
     };
     let log = FlightLog::from_csv(log_path, &columns)?;
-    let Setup { rocket, environment, rail_length_m, mut options, notes } = args.setup.setup()?;
+    let Setup { rocket, environment, rail_length_m, mut options, notes, .. } = args.setup.setup()?;
     options.interval_s = Some(0.05);
     let flight = Flight::new(&rocket, &environment, rail_length_m, options.clone())?;
     let c = compare(&log, &flight)?;

@@ -181,7 +181,7 @@ pub fn run(args: &McArgs) -> Result<String> {
     if args.sensitivity {
         text.push_str(&sensitivity_text(&figures.sensitivity()));
     }
-    if args.setup.weather.is_some() {
+    if setup.flies_weather {
         let _ = writeln!(text, "air {}", setup.environment.atmosphere_description());
     }
     for path in &pictures {

@@ -15,4 +15,5 @@ pub mod pictures;
 pub mod reading;
 pub mod setup;
 pub mod sim;
+pub mod site_file;
 pub mod solve;

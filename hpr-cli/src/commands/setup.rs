@@ -4,7 +4,8 @@
 //! Without a file, the bundled example rocket flies in its own conditions (the book's Python chapter's
 //! first flight). With one, the conditions the file stores (an `.ork`'s simulation) are the
 //! defaults, and where it stores none: a pad at 0° N, 0° E, 0 m, a vertical 1.5 m rail and calm
-//! air, the same defaults as the Python classes' where they have them. A flag always wins.
+//! air, the same defaults as the Python classes' where they have them. A site file (`--site`)
+//! wins over what the design file stores, and a flag always wins over both.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -19,8 +20,9 @@ use hpr_formats::size_limit::{read_text_file, InputKind};
 use hpr_formats::weather::with_weather;
 use hpr_models::drag::DragTable;
 
-use super::model_flag::parse_model_flag;
+use super::model_flag::{parse_model_flag, ModelChoice};
 use super::reading::ReadingArgs;
+use super::site_file::{read_site_file, SiteFile};
 
 /// The rail length a design file flies from when it stores none and no flag gives one, m.
 pub const DEFAULT_RAIL_LENGTH_M: f64 = 1.5;
@@ -43,6 +45,12 @@ pub struct SetupArgs {
     /// The pad's elevation above sea level, m.
     #[arg(long, allow_negative_numbers = true)]
     pub elevation: Option<f64>,
+    /// A site file, JSON or TOML (by a `.toml` extension): the tables `site` (latitude_deg,
+    /// longitude_deg, elevation_m), `rail` (length_m, inclination_deg, heading_deg), `atmosphere`,
+    /// `wind` and `gravity` (each `model = "NAME"` beside its parameters as `hpr models` lists
+    /// them) and `weather` (file, time, ensemble_member), each optional; a flag wins over it.
+    #[arg(long, value_name = "FILE")]
+    pub site: Option<PathBuf>,
     /// The rail's length, m.
     #[arg(long)]
     pub rail: Option<f64>,
@@ -62,8 +70,8 @@ pub struct SetupArgs {
     pub wind_from: Option<f64>,
     /// Gravity by name with its parameters, NAME[:KEY=VALUE,...]: ellipsoidal (the default),
     /// vertical, vertical_taylor (RocketPy's), constant (`constant:g_m_s2=9.81`), ...
-    #[arg(long, value_name = "NAME[:KEY=VALUE,...]", default_value = "ellipsoidal")]
-    pub gravity: String,
+    #[arg(long, value_name = "NAME[:KEY=VALUE,...]")]
+    pub gravity: Option<String>,
     /// The atmosphere by name with its parameters, NAME[:KEY=VALUE,...]; ussa1976 by default.
     #[arg(long, value_name = "NAME[:KEY=VALUE,...]")]
     pub atmosphere: Option<String>,
@@ -107,6 +115,8 @@ pub struct Setup {
     pub options: FlightOptions,
     /// What reading the file said, and where the conditions came from.
     pub notes: Vec<String>,
+    /// True when the air and wind come from a weather file (a flag's or the site file's).
+    pub flies_weather: bool,
 }
 
 impl SetupArgs {
@@ -133,17 +143,27 @@ impl SetupArgs {
             return Err(HprError::invalid("--config picks a configuration of a design file, and no file was given"));
         }
         let launch = launch.unwrap_or_default();
+        let site = match &self.site {
+            Some(path) => read_site_file(path)?,
+            None => SiteFile::default(),
+        };
         let pick = |flag: Option<f64>, stored: Option<f64>, default: f64| flag.or(stored).unwrap_or(default);
-        let gravity = parse_model_flag(ModelKind::Gravity, &self.gravity)?;
+        let gravity = match &self.gravity {
+            Some(text) => parse_model_flag(ModelKind::Gravity, text)?,
+            None => site
+                .gravity
+                .clone()
+                .unwrap_or(ModelChoice { name: "ellipsoidal".to_owned(), parameters: serde_json::json!({}) }),
+        };
         let environment = Environment::new(
-            pick(self.latitude, launch.latitude_deg, defaults.latitude_deg),
-            pick(self.longitude, launch.longitude_deg, defaults.longitude_deg),
-            pick(self.elevation, launch.elevation_m, defaults.elevation_m),
+            pick(self.latitude.or(site.latitude_deg), launch.latitude_deg, defaults.latitude_deg),
+            pick(self.longitude.or(site.longitude_deg), launch.longitude_deg, defaults.longitude_deg),
+            pick(self.elevation.or(site.elevation_m), launch.elevation_m, defaults.elevation_m),
         )?
         .with_gravity_named(&gravity.name, gravity.parameters)?;
         // A number is a speed (the constant wind); anything else names a model.
         let (wind_speed_m_s, wind_model) = match self.wind.as_deref().map(str::trim) {
-            None => (None, None),
+            None => (None, site.wind.clone()),
             Some(text) => match text.parse::<f64>() {
                 Ok(speed_m_s) => (Some(speed_m_s), None),
                 Err(_) => (None, Some(parse_model_flag(ModelKind::Wind, text)?)),
@@ -165,8 +185,11 @@ impl SetupArgs {
             pick(wind_speed_m_s, launch.wind_speed_m_s, defaults.wind_speed_m_s),
             pick(self.wind_from, launch.wind_from_deg, defaults.wind_from_deg),
         )?;
-        if let Some(weather) = &self.weather {
-            environment = with_weather(environment, weather, self.time.as_deref(), self.ensemble_member)?;
+        let weather = self.weather.as_ref().or(site.weather.as_ref());
+        let time = self.time.as_deref().or(site.time.as_deref());
+        let ensemble_member = self.ensemble_member.or(site.ensemble_member);
+        if let Some(weather) = weather {
+            environment = with_weather(environment, weather, time, ensemble_member)?;
             // A wind speed given by flag replaces the file's wind, as a wind model does.
             if let Some(speed_m_s) = wind_speed_m_s {
                 environment = environment.with_constant_wind(
@@ -179,8 +202,11 @@ impl SetupArgs {
                 "--time and --ensemble-member pick from a --weather file, and none was given",
             ));
         }
-        if let Some(text) = &self.atmosphere {
-            let atmosphere = parse_model_flag(ModelKind::Atmosphere, text)?;
+        let atmosphere = match &self.atmosphere {
+            Some(text) => Some(parse_model_flag(ModelKind::Atmosphere, text)?),
+            None => site.atmosphere.clone(),
+        };
+        if let Some(atmosphere) = atmosphere {
             environment = environment.with_atmosphere_named(&atmosphere.name, atmosphere.parameters)?;
         }
         if let Some(wind) = wind_model {
@@ -193,15 +219,20 @@ impl SetupArgs {
         Ok(Setup {
             rocket,
             environment,
-            rail_length_m: pick(self.rail, launch.rail_length_m, defaults.rail_length_m),
+            rail_length_m: pick(self.rail.or(site.rail_length_m), launch.rail_length_m, defaults.rail_length_m),
             options: FlightOptions {
-                inclination_deg: pick(self.inclination, launch.inclination_deg, defaults.inclination_deg),
-                heading_deg: pick(self.heading, launch.heading_deg, defaults.heading_deg),
+                inclination_deg: pick(
+                    self.inclination.or(site.inclination_deg),
+                    launch.inclination_deg,
+                    defaults.inclination_deg,
+                ),
+                heading_deg: pick(self.heading.or(site.heading_deg), launch.heading_deg, defaults.heading_deg),
                 drag,
                 descent: descent_model(&self.descent)?,
                 ..FlightOptions::default()
             },
             notes,
+            flies_weather: weather.is_some(),
         })
     }
 

@@ -47,7 +47,7 @@ pub struct SimArgs {
 /// Runs `hpr sim` and returns what it prints.
 pub fn run(args: &SimArgs) -> Result<String> {
     args.pictures.check()?;
-    let Setup { rocket, environment, rail_length_m, mut options, notes } = args.setup.setup()?;
+    let Setup { rocket, environment, rail_length_m, mut options, notes, .. } = args.setup.setup()?;
     if let Some(members) = environment.ensemble() {
         return Err(HprError::invalid(format!(
             "the weather file holds {} ensemble members: a flight flies one, chosen by --ensemble-member (0 to {}); `hpr mc` draws one per flight",

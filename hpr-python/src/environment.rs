@@ -2,13 +2,13 @@
 
 use std::sync::Arc;
 
-use hpr_api::{build_model, AnyModel, AtmosphereContext, HprError, ModelKind, Wind};
+use hpr_api::{build_model, AnyModel, Atmosphere, AtmosphereContext, HprError, ModelKind, Wind};
 use hpr_engine::environment::Environment;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
 use crate::atmosphere::PyAtmosphere;
-use crate::callables::{Failure, PyWind};
+use crate::callables::{Failure, PyAtmosphereFunction, PyWind};
 use crate::errors::{hpr_error, IntoPyResult};
 use crate::pickling::reduce_to;
 
@@ -46,20 +46,29 @@ use crate::pickling::reduce_to;
 ///         out for such a file, the environment holds every member: a ``MonteCarlo`` run
 ///         draws one per flight (its column ``ensemble_member``), and a ``Flight`` refuses it.
 ///     atmosphere: an ``hpr.Atmosphere`` to fly the air and wind of, instead of a weather
-///         file; a wind given as well replaces its wind.
+///         file (a wind given as well replaces its wind); or an atmosphere function
+///         ``atmosphere(height_m) -> dict``: asked at a height above sea level, m, it answers a
+///         dict with ``temperature_k`` and ``pressure_pa``, and ``density_kg_m3``,
+///         ``speed_of_sound_m_s`` and ``viscosity_pa_s`` where it has them (each left out is
+///         dry air's at that temperature and pressure), the keys ``air()`` gives. The wind
+///         stays the environment's own.
 ///
 /// Raises:
-///     HprError: a value out of range, an unknown gravity model, a wind function that can't
-///         be called, or one given beside ``wind_speed_m_s`` or ``wind_from_deg``; a wind
+///     HprError: a value out of range, an unknown gravity model, a wind or atmosphere function
+///         that can't be called, or a wind function given beside ``wind_speed_m_s`` or
+///         ``wind_from_deg``; a wind
 ///         speed without its direction or a direction without its speed; a weather
 ///         file that can't be read, a time outside it or a site outside its grid.
 #[pyclass(name = "Environment", module = "hpr", frozen)]
 #[derive(Debug, Clone)]
 pub struct PyEnvironment {
     inner: Environment,
-    wind_failure: Option<Failure>,
+    /// Where the wind or atmosphere function's exception is kept, when there is one.
+    function_failure: Option<Failure>,
     /// The wind function, kept to give each flight an adapter of its own.
     wind_function: Option<Arc<Py<PyAny>>>,
+    /// The atmosphere function, likewise.
+    atmosphere_function: Option<Arc<Py<PyAny>>>,
 }
 
 impl PyEnvironment {
@@ -68,24 +77,61 @@ impl PyEnvironment {
         &self.inner
     }
 
-    /// Where the wind function's exception is kept, when the wind is a function.
-    pub fn wind_failure(&self) -> Option<&Failure> {
-        self.wind_failure.as_ref()
+    /// Where the wind or atmosphere function's exception is kept, when either is a function.
+    pub fn function_failure(&self) -> Option<&Failure> {
+        self.function_failure.as_ref()
     }
 
-    /// The engine's environment for one flight, with a wind function's adapter of its own and
-    /// where its exception is kept: two flights of one environment in two threads can't take
-    /// each other's exception.
+    /// The engine's environment for one flight, with adapters of its own for the wind and
+    /// atmosphere functions and where their exception is kept: two flights of one environment
+    /// in two threads can't take each other's exception.
     pub fn for_one_flight(&self, py: Python<'_>) -> PyResult<(Environment, Option<Failure>)> {
-        match &self.wind_function {
-            Some(function) => {
-                let failure = Failure::default();
-                let adapter: Arc<dyn Wind> = Arc::new(PyWind::new(function.bind(py), failure.clone())?);
-                Ok((self.inner.clone().with_wind_model(adapter), Some(failure)))
-            }
-            None => Ok((self.inner.clone(), None)),
+        if self.wind_function.is_none() && self.atmosphere_function.is_none() {
+            return Ok((self.inner.clone(), None));
         }
+        let failure = Failure::default();
+        let inner = with_functions(
+            self.inner.clone(),
+            self.wind_function.as_deref().map(|f| f.bind(py)),
+            self.atmosphere_function.as_deref().map(|f| f.bind(py)),
+            &failure,
+        )?;
+        Ok((inner, Some(failure)))
     }
+
+    /// `inner` with the wind and atmosphere functions given, both keeping their exception in
+    /// one new [`Failure`] (none when neither is given).
+    fn from_parts(
+        inner: Environment,
+        wind: Option<&Bound<'_, PyAny>>,
+        atmosphere: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let failure = (wind.is_some() || atmosphere.is_some()).then(Failure::default);
+        let inner = match &failure {
+            Some(failure) => with_functions(inner, wind, atmosphere, failure)?,
+            None => inner,
+        };
+        let keep = |function: Option<&Bound<'_, PyAny>>| function.map(|f| Arc::new(f.clone().unbind()));
+        Ok(Self { inner, function_failure: failure, wind_function: keep(wind), atmosphere_function: keep(atmosphere) })
+    }
+}
+
+/// `inner` with an adapter for each function given, their exceptions kept in `failure`.
+fn with_functions(
+    mut inner: Environment,
+    wind: Option<&Bound<'_, PyAny>>,
+    atmosphere: Option<&Bound<'_, PyAny>>,
+    failure: &Failure,
+) -> PyResult<Environment> {
+    if let Some(function) = atmosphere {
+        let adapter: Arc<dyn Atmosphere> = Arc::new(PyAtmosphereFunction::new(function, failure.clone())?);
+        inner = inner.with_atmosphere_model(adapter);
+    }
+    if let Some(function) = wind {
+        let adapter: Arc<dyn Wind> = Arc::new(PyWind::new(function, failure.clone())?);
+        inner = inner.with_wind_model(adapter);
+    }
+    Ok(inner)
 }
 
 /// The air as a dictionary of its five quantities, by their names with units.
@@ -117,7 +163,7 @@ impl PyEnvironment {
         weather: Option<std::path::PathBuf>,
         time: Option<&str>,
         ensemble_member: Option<usize>,
-        atmosphere: Option<PyRef<'_, PyAtmosphere>>,
+        atmosphere: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let mut inner = Environment::new(latitude_deg, longitude_deg, elevation_m).py()?.with_gravity(gravity).py()?;
         let from_weather = weather.is_some();
@@ -128,13 +174,22 @@ impl PyEnvironment {
             }
             None => {}
         }
+        // An hpr.Atmosphere's profile is flown here; a function gets its adapter below.
+        let mut atmosphere_function = None;
         if let Some(atmosphere) = atmosphere {
             if from_weather {
                 return Err(hpr_error(
-                    "give the air once: a weather file (weather=) or an Atmosphere (atmosphere=), not both",
+                    "give the air once: a weather file (weather=) or an atmosphere (atmosphere=), not both",
                 ));
             }
-            inner = inner.with_profile(atmosphere.profile().clone());
+            match atmosphere.downcast::<PyAtmosphere>() {
+                Ok(profile) => inner = inner.with_profile(profile.get().profile().clone()),
+                Err(_) => {
+                    // Checked now, so a wrong value is refused here and not at the first flight.
+                    PyAtmosphereFunction::new(atmosphere, Failure::default())?;
+                    atmosphere_function = Some(atmosphere);
+                }
+            }
         }
         if let Some(name) = wind_model {
             if wind.is_some() || wind_speed_m_s.is_some() || wind_from_deg.is_some() {
@@ -143,25 +198,18 @@ impl PyEnvironment {
                 ));
             }
             let model = built_in_wind(name, wind_parameters)?;
-            return Ok(Self { inner: inner.with_wind_model(model), wind_failure: None, wind_function: None });
+            return Self::from_parts(inner.with_wind_model(model), None, atmosphere_function);
         }
         if wind_parameters.is_some() {
             return Err(hpr_error("wind_parameters go with a wind_model, got no wind_model"));
         }
-        let mut wind_failure = None;
-        let mut wind_function = None;
         match wind {
-            Some(function) => {
+            Some(_) => {
                 if wind_speed_m_s.is_some() || wind_from_deg.is_some() {
                     return Err(hpr_error(
                         "give either a wind function (wind=) or a constant wind (wind_speed_m_s=, wind_from_deg=), not both",
                     ));
                 }
-                let failure = Failure::default();
-                let adapter: Arc<dyn Wind> = Arc::new(PyWind::new(function, failure.clone())?);
-                inner = inner.with_wind_model(adapter);
-                wind_failure = Some(failure);
-                wind_function = Some(Arc::new(function.clone().unbind()));
             }
             // A constant wind is a speed and a direction: one without the other is refused,
             // not flown with a calm or a north wind in its place.
@@ -180,7 +228,7 @@ impl PyEnvironment {
                 (None, None) => {}
             },
         }
-        Ok(Self { inner, wind_failure, wind_function })
+        Self::from_parts(inner, wind, atmosphere_function)
     }
 
     /// The site's latitude, degrees north.
@@ -229,41 +277,44 @@ impl PyEnvironment {
     #[pyo3(signature = (height_m))]
     fn air<'py>(&self, py: Python<'py>, height_m: f64) -> PyResult<Bound<'py, PyDict>> {
         hpr_api::require_finite("the height height_m", height_m, "m").py()?;
-        let air = self.inner.atmosphere().air(&AtmosphereContext { height_m }).py()?;
-        air_dict(py, &air)
+        let air = self.inner.atmosphere().air(&AtmosphereContext { height_m });
+        // An atmosphere function's own exception, unchanged, rather than hpr's word for it.
+        if let Some(error) = self.function_failure.as_ref().and_then(Failure::take) {
+            return Err(error.1);
+        }
+        air_dict(py, &air.py()?)
     }
 
     /// Pickles (and `copy.deepcopy`) through the environment's JSON, every model with its
-    /// parameters; a wind function is pickled beside it, as Python pickles a function (by its
-    /// name: a function defined at a module's top level).
+    /// parameters; a wind or atmosphere function is pickled beside it, as Python pickles a
+    /// function (by its name: a function defined at a module's top level).
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let environment = slf.get();
         let py = slf.py();
-        let (saved, function) = match &environment.wind_function {
-            // The adapter has no JSON: the function goes beside a calm environment.
-            Some(function) => (environment.inner.clone().with_constant_wind(0.0, 0.0).py()?, function.clone_ref(py)),
-            None => (environment.inner.clone(), py.None()),
-        };
-        reduce_to(slf.get_type().as_any(), "_from_pickle", (saved.to_json().py()?, function))
+        // An adapter has no JSON: each function goes beside the standard air or a calm wind.
+        let mut saved = environment.inner.clone();
+        if environment.atmosphere_function.is_some() {
+            saved = saved.with_atmosphere_named("ussa1976", serde_json::json!({})).py()?;
+        }
+        if environment.wind_function.is_some() {
+            saved = saved.with_constant_wind(0.0, 0.0).py()?;
+        }
+        let function = |f: &Option<Arc<Py<PyAny>>>| f.as_ref().map_or_else(|| py.None(), |f| f.clone_ref(py));
+        let wind = function(&environment.wind_function);
+        let atmosphere = function(&environment.atmosphere_function);
+        reduce_to(slf.get_type().as_any(), "_from_pickle", (saved.to_json().py()?, wind, atmosphere))
     }
 
-    /// The environment `__reduce__` pickled, with its wind function (None for none).
+    /// The environment `__reduce__` pickled, with its wind and atmosphere functions (None for
+    /// none).
     #[staticmethod]
-    #[pyo3(signature = (state, wind=None))]
-    fn _from_pickle(state: &str, wind: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let inner = Environment::from_json(state).py()?;
-        match wind {
-            Some(function) => {
-                let failure = Failure::default();
-                let adapter: Arc<dyn Wind> = Arc::new(PyWind::new(function, failure.clone())?);
-                Ok(Self {
-                    inner: inner.with_wind_model(adapter),
-                    wind_failure: Some(failure),
-                    wind_function: Some(Arc::new(function.clone().unbind())),
-                })
-            }
-            None => Ok(Self { inner, wind_failure: None, wind_function: None }),
-        }
+    #[pyo3(signature = (state, wind=None, atmosphere=None))]
+    fn _from_pickle(
+        state: &str,
+        wind: Option<&Bound<'_, PyAny>>,
+        atmosphere: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        Self::from_parts(Environment::from_json(state).py()?, wind, atmosphere)
     }
 
     fn __repr__(&self) -> String {

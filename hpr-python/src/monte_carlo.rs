@@ -152,7 +152,7 @@ impl PyMonteCarlo {
         if let Some(bar) = bar {
             bar.close(py)?;
         }
-        let failures = std::iter::once(&drag_failure).chain(environment.wind_failure());
+        let failures = std::iter::once(&drag_failure).chain(environment.function_failure());
         if let Some(error) = Failure::take_first(failures) {
             return Err(error);
         }

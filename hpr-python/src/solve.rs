@@ -98,7 +98,7 @@ pub fn solve<'py>(
     };
     let (airframe, site) = (rocket.inner(), environment.inner());
     let result = py.allow_threads(|| solve_for(airframe, site, rail_length_m, &flight, &options));
-    let failures = std::iter::once(&drag_failure).chain(environment.wind_failure());
+    let failures = std::iter::once(&drag_failure).chain(environment.function_failure());
     if let Some(error) = Failure::take_first(failures) {
         return Err(error);
     }

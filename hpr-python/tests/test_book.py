@@ -18,8 +18,8 @@ BOOK = pathlib.Path(__file__).resolve().parent / "book"
 REPOSITORY = pathlib.Path(__file__).resolve().parents[2]
 
 CHAINS = {
-    # A first flight, then The recording and Drag and wind of your own, which continue from it.
-    "first_flight": ["first_flight", "recording", "drag_and_wind"],
+    # A first flight, then The recording and Drag, wind and air of your own, which continue from it.
+    "first_flight": ["first_flight", "recording", "drag_and_wind", "atmosphere_function"],
     # A design from a file, then RocketPy's example flown with a drag table.
     "calisto": ["calisto_from_file", "calisto_drag_table"],
     # When something is wrong.

@@ -10,6 +10,6 @@ mod profile;
 mod ussa1976;
 
 pub use profile::{
-    geometric_height_m, geopotential_height_m, ProfileAtmosphere, ProfileConfig, ProfileLevel, BLEND_SCALE_M,
+    dry_air, geometric_height_m, geopotential_height_m, ProfileAtmosphere, ProfileConfig, ProfileLevel, BLEND_SCALE_M,
 };
 pub use ussa1976::Ussa1976;

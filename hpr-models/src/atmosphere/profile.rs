@@ -198,6 +198,13 @@ impl ProfileAtmosphere {
     }
 }
 
+/// Dry air of temperature `temperature_k` and pressure `pressure_pa`: density by the gas law,
+/// sound speed as √(γRT), viscosity by Sutherland's law, with the 1976 standard's constants (its
+/// eqs. 42, 50 and 51), as the profile's levels are completed.
+pub fn dry_air(temperature_k: f64, pressure_pa: f64) -> AirState {
+    moist_air(temperature_k, pressure_pa, 0.0)
+}
+
 /// The air of temperature `temperature_k`, pressure `pressure_pa` and specific humidity
 /// `specific_humidity`: density on the virtual temperature, sound speed and viscosity on T.
 fn moist_air(temperature_k: f64, pressure_pa: f64, specific_humidity: f64) -> AirState {

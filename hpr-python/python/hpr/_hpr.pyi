@@ -1,7 +1,7 @@
 # Type stubs of the native module hpr._hpr, written by hand and checked against the module by
 # `python -m mypy.stubtest hpr` (scripts/python-tests.sh).
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any, Literal, final, overload
 
 import numpy
@@ -153,7 +153,7 @@ class Environment:
         weather: _Path | None = None,
         time: str | None = None,
         ensemble_member: int | None = None,
-        atmosphere: Atmosphere | None = None,
+        atmosphere: Atmosphere | Callable[[float], Mapping[str, float]] | None = None,
     ) -> Environment: ...
     @property
     def latitude_deg(self) -> float: ...

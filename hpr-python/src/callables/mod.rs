@@ -1,4 +1,4 @@
-//! Python functions as hpr models: a drag function and a wind function, each adapted into the
+//! Python functions as hpr models: a drag, a wind and an atmosphere function, each adapted into the
 //! `hpr-api` trait the native models implement, so the flight calls them as it calls its own.
 //!
 //! The flight runs with the GIL released; each call takes it for the call alone. A function
@@ -9,17 +9,20 @@
 //! call matters: the integrator retries a refused trial step with a shorter one, and must not go
 //! on past the exception.
 
+mod atmosphere;
 mod drag;
 mod failure;
 mod wind;
 
+pub use atmosphere::PyAtmosphereFunction;
 pub use drag::PyDrag;
 pub use failure::Failure;
 pub use wind::PyWind;
 
 /// What a saved flight or design says in place of a Python function: typetag needs every model
 /// to serialize, and a Python function has no form in a file.
-const NOT_SAVED: &str = "a Python function can't be saved: give a drag table or a built-in wind instead";
+const NOT_SAVED: &str =
+    "a Python function can't be saved: give a drag table, a built-in wind or an hpr.Atmosphere instead";
 
 /// The typetag `Serialize`/`Deserialize` pair of an adapter, both refusing with [`NOT_SAVED`].
 macro_rules! refuse_serde {

@@ -8,7 +8,8 @@ use super::xml_tree::XmlElement;
 
 /// The most instances of one part (fins in a set, lugs, buttons, rings, pods, shroud lines) a
 /// design may give: no rocket carries more of one part, and each instance of a lug, button,
-/// ring or pod is a part of the rocket hpr builds.
+/// ring or pod is a part of the rocket hpr builds (what the repeats make together, nested in
+/// pods, is bounded too: `to_rocket::repeats`).
 pub const MAX_COUNT: u32 = 1000;
 
 /// The elements that hold a size, in metres, kilograms or seconds: never negative.

@@ -23,6 +23,7 @@ mod masses;
 mod motors;
 mod placement;
 mod recovery_devices;
+mod repeats;
 mod stack;
 mod tubes;
 
@@ -346,6 +347,8 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
     let context = |message: String| {
         format!("{}, configuration `{}`: {message}", document.file_name, label.as_deref().unwrap_or("none"))
     };
+    // Before any part is built: counts nested in pods multiply.
+    repeats::check(&document.rocket.stages).map_err(|error| HprError::invalid(context(error.to_string())))?;
 
     let mut notes: Vec<String> = document.notes.clone();
     if document.format_version.minor < 10 {

@@ -215,6 +215,16 @@ impl PressureLevelFile {
         &self.times_s
     }
 
+    /// The grid's latitudes, degrees north, in the file's order.
+    pub fn latitudes_deg(&self) -> &[f64] {
+        &self.latitudes_deg
+    }
+
+    /// The grid's longitudes, degrees east, in the file's order.
+    pub fn longitudes_deg(&self) -> &[f64] {
+        &self.longitudes_deg
+    }
+
     /// How many ensemble members the file holds (1 for a file without a member dimension).
     pub fn members(&self) -> usize {
         self.members

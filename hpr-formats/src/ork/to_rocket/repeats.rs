@@ -8,8 +8,8 @@ use hpr_api::{HprError, Result};
 use super::where_;
 use crate::ork::document::{ComponentKind as K, OrkComponent};
 
-/// The most parts a design's repeats may make: far above any real rocket (the largest design
-/// of the `.ork` corpus hpr is checked against makes a few hundred), far below what would take
+/// The most parts a design's repeats may make: above every design of the `.ork` corpus hpr is
+/// checked against (all of them read under it), and far below the million parts that took
 /// seconds and hundreds of megabytes to build.
 pub const MAX_PARTS: u64 = 20_000;
 

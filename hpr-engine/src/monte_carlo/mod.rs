@@ -18,6 +18,7 @@
 
 mod csv;
 pub mod dispersion;
+mod drawn;
 pub mod draws;
 pub(crate) mod outcomes;
 pub mod run;
@@ -28,8 +29,9 @@ pub mod statistics;
 pub mod stream;
 
 pub use dispersion::Dispersion;
+pub use drawn::ENSEMBLE_MEMBER;
 pub use draws::FlightRng;
-pub use run::{FailedAt, FailureGroup, FlightResult, MonteCarlo, MonteCarloOptions, ENSEMBLE_MEMBER, MAX_RUNS};
+pub use run::{FailedAt, FailureGroup, FlightResult, MonteCarlo, MonteCarloOptions, MAX_RUNS};
 pub use sensitivity::{InputEffect, OutcomeSensitivity, Sensitivity, SensitivityAccumulator, SENSITIVITY_OUTCOMES};
 pub use statistics::{Ellipse, LandingEllipses, Spread};
 pub use stream::{BodyLandingEllipses, RunFigures, StreamedRun, MAX_STREAMED_RUNS};

@@ -23,7 +23,7 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use super::run::ENSEMBLE_MEMBER;
+use super::drawn::ENSEMBLE_MEMBER;
 
 /// The outcomes a sensitivity table explains, by column name.
 pub const SENSITIVITY_OUTCOMES: [&str; 6] =

@@ -17,29 +17,47 @@ pub(super) const SEARCH_TOLERANCE_S: f64 = 1e-6;
 /// to the tolerance in 33).
 const SEARCH_EVALUATIONS: usize = 40;
 
-/// One point of the flight as the tracker keeps it: its row, the step that led to it (none
-/// after an event at the same time), and whether the equations may change after it (an event
-/// or a scheduled time), so no search reaches across it.
+/// The step a point was reached by, and the step before it: a flight keeps its last two steps
+/// (each written over the older), so a bracket is two references, never a copy.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Reached<'s> {
+    /// The step that ended at the point (or was cut there by an event).
+    pub step: &'s Step,
+    /// The step accepted before it (the one that reached the point before, when that point was
+    /// reached by a step).
+    pub previous: &'s Step,
+}
+
+/// One point of the flight as the tracker keeps it: the searched columns' values, whether a
+/// step led to it (none after an event at the same time) and that step's start, and whether
+/// the equations may change after it (an event or a scheduled time), so no search reaches
+/// across it.
 #[derive(Debug, Clone, Copy)]
 struct Point {
-    sample: Sample,
-    reached_by: Option<Step>,
+    values: [f64; SEARCHED.len()],
+    reached_from_s: Option<f64>,
     boundary: bool,
+}
+
+impl Point {
+    fn of(sample: &Sample, reached_from_s: Option<f64>, boundary: bool) -> Self {
+        Self { values: SEARCHED.map(|column| sample.value(column)), reached_from_s, boundary }
+    }
 }
 
 /// Two adjacent steps around a point where some column peaks, to be searched between the
 /// point before and the point after.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Bracket {
+pub(super) struct Bracket<'s> {
     /// The step from the point before to the peak's point.
-    first: Step,
+    first: &'s Step,
     /// The step from the peak's point to the point after.
-    second: Step,
+    second: &'s Step,
     /// Which of [`SEARCHED`] peak there.
     peaking: [bool; SEARCHED.len()],
 }
 
-impl Bracket {
+impl Bracket<'_> {
     /// The searched columns, each with the span to search.
     pub(super) fn searches(&self) -> impl Iterator<Item = (usize, f64, f64)> + '_ {
         let (lo, hi) = (self.first.t0, self.second.t1());
@@ -70,20 +88,20 @@ impl FlightExtremes {
         &self.extremes
     }
 
-    /// Takes in a point between steps (`reached_by` the step that ended there, if any), and
+    /// Takes in a point between steps (`reached_by` the steps that ended there, if any), and
     /// hands back the bracket to search when the point before it is, for some column, the
     /// largest value yet and above both its neighbours.
-    pub(super) fn add_point(
+    pub(super) fn add_point<'s>(
         &mut self,
-        sample: Sample,
+        sample: &Sample,
         under_power: bool,
-        reached_by: Option<&Step>,
+        reached_by: Option<Reached<'s>>,
         boundary: bool,
-    ) -> Option<Bracket> {
-        let bracket = self.peak_before(&sample, reached_by);
-        self.extremes.add(&sample, under_power);
-        self.before = self.middle.take();
-        self.middle = Some(Point { sample, reached_by: reached_by.copied(), boundary });
+    ) -> Option<Bracket<'s>> {
+        let next = Point::of(sample, reached_by.map(|r| r.step.t0), boundary);
+        let bracket = self.peak_before(&next, reached_by);
+        self.extremes.add(sample, under_power);
+        self.before = self.middle.replace(next);
         bracket
     }
 
@@ -92,19 +110,22 @@ impl FlightExtremes {
         self.extremes.add(sample, under_power);
     }
 
-    fn peak_before(&self, next: &Sample, reached_by: Option<&Step>) -> Option<Bracket> {
-        let (before, middle, second) = (self.before.as_ref()?, self.middle.as_ref()?, reached_by?);
-        let first = middle.reached_by?;
+    fn peak_before<'s>(&self, next: &Point, reached_by: Option<Reached<'s>>) -> Option<Bracket<'s>> {
+        let (before, middle, reached) = (self.before.as_ref()?, self.middle.as_ref()?, reached_by?);
+        let middle_from_s = middle.reached_from_s?;
         if middle.boundary {
             return None;
         }
+        // The middle point was reached by the step before the next one's (every accepted step
+        // ends at a point, so the two are the flight's last two steps).
+        debug_assert_eq!(middle_from_s.to_bits(), reached.previous.t0.to_bits(), "the step before is the middle's");
         let mut peaking = [false; SEARCHED.len()];
-        for (peaks, &column) in peaking.iter_mut().zip(&SEARCHED) {
-            let (b, m, n) = (before.sample.value(column), middle.sample.value(column), next.value(column));
+        for (k, (peaks, &column)) in peaking.iter_mut().zip(&SEARCHED).enumerate() {
+            let (b, m, n) = (before.values[k], middle.values[k], next.values[k]);
             let highest = self.extremes.best(column) == Some(m);
             *peaks = highest && m >= b && m >= n && (m > b || m > n);
         }
-        peaking.contains(&true).then_some(Bracket { first, second: *second, peaking })
+        peaking.contains(&true).then_some(Bracket { first: reached.previous, second: reached.step, peaking })
     }
 }
 

@@ -73,7 +73,9 @@ pub struct Tolerances {
 }
 
 /// One accepted step: its ends, its derivatives and the coefficients of its interpolant.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// [`attempt_step`] writes it in place (a flight keeps two and writes each step over the
+/// older), so a step is neither allocated nor copied; the default is an empty one to write over.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Step {
     /// The step's start time, s.
     pub t0: f64,
@@ -118,10 +120,9 @@ impl Step {
 /// What one attempt at a step came to.
 #[derive(Debug)]
 pub enum Attempt {
-    /// The step met the tolerance; the next step should try `next_h`.
+    /// The step met the tolerance and is written in the [`Step`] given; the next step should
+    /// try `next_h`.
     Accepted {
-        /// The step.
-        step: Box<Step>,
         /// The suggested next step length, s.
         next_h: f64,
     },
@@ -150,7 +151,8 @@ pub const POSITION_LEN: usize = 3;
 /// so the loops unroll.
 ///
 /// `rhs(t, y, dy)` writes the derivative; an error from it (a model that refused) ends the
-/// flight, as a trial step's answers are part of the flight's.
+/// flight, as a trial step's answers are part of the flight's. The stages are worked out in
+/// `out`, which holds the step when it is accepted (and is left part-written otherwise).
 pub fn attempt_step<const MOVING: usize, F>(
     rhs: &mut F,
     t0: f64,
@@ -158,6 +160,7 @@ pub fn attempt_step<const MOVING: usize, F>(
     f0: &StateVector,
     h: f64,
     tolerances: &Tolerances,
+    out: &mut Step,
 ) -> Result<Attempt>
 where
     F: FnMut(f64, &StateVector, &mut StateVector) -> Result<()>,
@@ -168,27 +171,23 @@ where
         return Err(HprError::Integration(format!("the step length must be a positive number, got {h} s at {t0} s")));
     }
     let mut k2 = [0.0; STATE_LEN];
-    let mut k3 = [0.0; STATE_LEN];
-    let mut k4 = [0.0; STATE_LEN];
-    let mut k5 = [0.0; STATE_LEN];
-    let mut k6 = [0.0; STATE_LEN];
-    let mut k7 = [0.0; STATE_LEN];
     let mut y = [0.0; STATE_LEN];
-    let k1 = f0;
+    let Step { y1, f1: k7, stages, .. } = out;
+    let [k1, k3, k4, k5, k6] = stages;
+    *k1 = *f0;
 
-    combine::<1, MOVING>(&mut y, y0, h, [A21], [k1]);
+    combine::<1, MOVING>(&mut y, y0, h, [A21], [&*k1]);
     rhs(t0 + C2 * h, &y, &mut k2)?;
-    combine::<2, MOVING>(&mut y, y0, h, [A31, A32], [k1, &k2]);
-    rhs(t0 + C3 * h, &y, &mut k3)?;
-    combine::<3, MOVING>(&mut y, y0, h, [A41, A42, A43], [k1, &k2, &k3]);
-    rhs(t0 + C4 * h, &y, &mut k4)?;
-    combine::<4, MOVING>(&mut y, y0, h, [A51, A52, A53, A54], [k1, &k2, &k3, &k4]);
-    rhs(t0 + C5 * h, &y, &mut k5)?;
-    combine::<5, MOVING>(&mut y, y0, h, [A61, A62, A63, A64, A65], [k1, &k2, &k3, &k4, &k5]);
-    rhs(t0 + h, &y, &mut k6)?;
-    let mut y1 = [0.0; STATE_LEN];
-    combine::<5, MOVING>(&mut y1, y0, h, [B1, B3, B4, B5, B6], [k1, &k3, &k4, &k5, &k6]);
-    rhs(t0 + h, &y1, &mut k7)?;
+    combine::<2, MOVING>(&mut y, y0, h, [A31, A32], [&*k1, &k2]);
+    rhs(t0 + C3 * h, &y, k3)?;
+    combine::<3, MOVING>(&mut y, y0, h, [A41, A42, A43], [&*k1, &k2, &*k3]);
+    rhs(t0 + C4 * h, &y, k4)?;
+    combine::<4, MOVING>(&mut y, y0, h, [A51, A52, A53, A54], [&*k1, &k2, &*k3, &*k4]);
+    rhs(t0 + C5 * h, &y, k5)?;
+    combine::<5, MOVING>(&mut y, y0, h, [A61, A62, A63, A64, A65], [&*k1, &k2, &*k3, &*k4, &*k5]);
+    rhs(t0 + h, &y, k6)?;
+    combine::<5, MOVING>(y1, y0, h, [B1, B3, B4, B5, B6], [&*k1, &*k3, &*k4, &*k5, &*k6]);
+    rhs(t0 + h, y1, k7)?;
 
     // A held component's error is h·Σ e_j·0 = ±0, whose square adds nothing to the sum.
     let mut sum = 0.0;
@@ -213,8 +212,10 @@ where
     // (a tenth of the stepper's own time) is left out.
     let factor = if norm < GROWTH_CAPPED_BELOW { 10.0 } else { (0.9 * norm.powf(-0.2)).clamp(0.2, 10.0) };
 
-    let stages = [*k1, k3, k4, k5, k6];
-    Ok(Attempt::Accepted { step: Box::new(Step { t0, h, y0: *y0, y1, f1: k7, stages }), next_h: h * factor })
+    out.t0 = t0;
+    out.h = h;
+    out.y0 = *y0;
+    Ok(Attempt::Accepted { next_h: h * factor })
 }
 
 /// `out = y + h Σ a_j k_j`, the sum taken in the order given, on the first `MOVING`
@@ -245,6 +246,31 @@ fn combine<const N: usize, const MOVING: usize>(
 mod tests {
     use super::*;
 
+    /// What an attempt came to, with the step it wrote when it was accepted.
+    #[derive(Debug)]
+    enum Tried {
+        Accepted { step: Box<Step>, next_h: f64 },
+        Rejected { retry_h: f64 },
+    }
+
+    fn try_step<const MOVING: usize, F>(
+        rhs: &mut F,
+        t0: f64,
+        y0: &StateVector,
+        f0: &StateVector,
+        h: f64,
+        tolerances: &Tolerances,
+    ) -> Result<Tried>
+    where
+        F: FnMut(f64, &StateVector, &mut StateVector) -> Result<()>,
+    {
+        let mut step = Box::<Step>::default();
+        Ok(match attempt_step::<MOVING, F>(rhs, t0, y0, f0, h, tolerances, &mut step)? {
+            Attempt::Accepted { next_h } => Tried::Accepted { step, next_h },
+            Attempt::Rejected { retry_h } => Tried::Rejected { retry_h },
+        })
+    }
+
     fn exponential(_t: f64, y: &StateVector, dy: &mut StateVector) -> Result<()> {
         for i in 0..STATE_LEN {
             dy[i] = y[i] * (1.0 + i as f64 * 0.1);
@@ -264,8 +290,8 @@ mod tests {
         let mut errors = Vec::new();
         let mut mid_errors = Vec::new();
         for h in [0.2, 0.1] {
-            let Attempt::Accepted { step, .. } =
-                attempt_step::<STATE_LEN, _>(&mut exponential, 0.0, &y0, &f0, h, &loose()).unwrap()
+            let Tried::Accepted { step, .. } =
+                try_step::<STATE_LEN, _>(&mut exponential, 0.0, &y0, &f0, h, &loose()).unwrap()
             else {
                 panic!("a loose tolerance accepts")
             };
@@ -285,8 +311,8 @@ mod tests {
         let y0 = [2.0; STATE_LEN];
         let mut f0 = [0.0; STATE_LEN];
         exponential(0.0, &y0, &mut f0).unwrap();
-        let Attempt::Accepted { step, .. } =
-            attempt_step::<STATE_LEN, _>(&mut exponential, 1.0, &y0, &f0, 0.3, &loose()).unwrap()
+        let Tried::Accepted { step, .. } =
+            try_step::<STATE_LEN, _>(&mut exponential, 1.0, &y0, &f0, 0.3, &loose()).unwrap()
         else {
             panic!("a loose tolerance accepts")
         };
@@ -328,10 +354,10 @@ mod tests {
         held_attitude(0.0, &y0, &mut f0).unwrap();
         let tolerances = Tolerances { relative: 1e-8, absolute: [1e-6; STATE_LEN] };
         for h in [1e-3, 0.05, 0.4, 3.0] {
-            let full = attempt_step::<STATE_LEN, _>(&mut held_attitude, 0.5, &y0, &f0, h, &tolerances).unwrap();
-            let held = attempt_step::<TRANSLATION_LEN, _>(&mut held_attitude, 0.5, &y0, &f0, h, &tolerances).unwrap();
+            let full = try_step::<STATE_LEN, _>(&mut held_attitude, 0.5, &y0, &f0, h, &tolerances).unwrap();
+            let held = try_step::<TRANSLATION_LEN, _>(&mut held_attitude, 0.5, &y0, &f0, h, &tolerances).unwrap();
             match (full, held) {
-                (Attempt::Accepted { step: a, next_h: ha }, Attempt::Accepted { step: b, next_h: hb }) => {
+                (Tried::Accepted { step: a, next_h: ha }, Tried::Accepted { step: b, next_h: hb }) => {
                     assert_eq!(ha.to_bits(), hb.to_bits(), "h {h}");
                     let bits = |s: &Step| {
                         let mut all: Vec<u64> = s.y1.iter().chain(&s.f1).map(|v| v.to_bits()).collect();
@@ -342,7 +368,7 @@ mod tests {
                     };
                     assert_eq!(bits(&a), bits(&b), "h {h}");
                 }
-                (Attempt::Rejected { retry_h: a }, Attempt::Rejected { retry_h: b }) => {
+                (Tried::Rejected { retry_h: a }, Tried::Rejected { retry_h: b }) => {
                     assert_eq!(a.to_bits(), b.to_bits(), "h {h}")
                 }
                 (a, b) => panic!("h {h}: {a:?} against {b:?}"),
@@ -372,15 +398,15 @@ mod tests {
         held_velocity(0.0, &y0, &mut f0).unwrap();
         let tolerances = Tolerances { relative: 1e-8, absolute: [1e-6; STATE_LEN] };
         for h in [1e-3, 0.05, 0.4, 3.0] {
-            let full = attempt_step::<STATE_LEN, _>(&mut held_velocity, 0.5, &y0, &f0, h, &tolerances).unwrap();
-            let held = attempt_step::<POSITION_LEN, _>(&mut held_velocity, 0.5, &y0, &f0, h, &tolerances).unwrap();
+            let full = try_step::<STATE_LEN, _>(&mut held_velocity, 0.5, &y0, &f0, h, &tolerances).unwrap();
+            let held = try_step::<POSITION_LEN, _>(&mut held_velocity, 0.5, &y0, &f0, h, &tolerances).unwrap();
             match (full, held) {
-                (Attempt::Accepted { step: a, next_h: ha }, Attempt::Accepted { step: b, next_h: hb }) => {
+                (Tried::Accepted { step: a, next_h: ha }, Tried::Accepted { step: b, next_h: hb }) => {
                     assert_eq!(ha.to_bits(), hb.to_bits(), "h {h}");
                     let bits = |s: &Step| s.y1.iter().chain(&s.f1).map(|v| v.to_bits()).collect::<Vec<_>>();
                     assert_eq!(bits(&a), bits(&b), "h {h}");
                 }
-                (Attempt::Rejected { retry_h: a }, Attempt::Rejected { retry_h: b }) => {
+                (Tried::Rejected { retry_h: a }, Tried::Rejected { retry_h: b }) => {
                     assert_eq!(a.to_bits(), b.to_bits(), "h {h}")
                 }
                 (a, b) => panic!("h {h}: {a:?} against {b:?}"),
@@ -394,9 +420,9 @@ mod tests {
         let mut f0 = [0.0; STATE_LEN];
         exponential(0.0, &y0, &mut f0).unwrap();
         let tight = Tolerances { relative: 1e-10, absolute: [1e-10; STATE_LEN] };
-        match attempt_step::<STATE_LEN, _>(&mut exponential, 0.0, &y0, &f0, 1.0, &tight).unwrap() {
-            Attempt::Rejected { retry_h } => assert!((0.2..1.0).contains(&retry_h)),
-            Attempt::Accepted { .. } => panic!("a 1 s step of e^t at 1e-10 must be rejected"),
+        match try_step::<STATE_LEN, _>(&mut exponential, 0.0, &y0, &f0, 1.0, &tight).unwrap() {
+            Tried::Rejected { retry_h } => assert!((0.2..1.0).contains(&retry_h)),
+            Tried::Accepted { .. } => panic!("a 1 s step of e^t at 1e-10 must be rejected"),
         }
     }
 }

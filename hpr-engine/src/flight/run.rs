@@ -4,7 +4,7 @@ use hpr_api::{HprError, Result, Vector3};
 
 use super::dynamics::{angle_of_attack_rad, Dynamics, Evaluation, Phase};
 use super::events::{find_crossing, Event, EventKind};
-use super::extremes::{golden_section, FlightExtremes};
+use super::extremes::{golden_section, FlightExtremes, Reached};
 use super::geodesy::offset_to_geodetic;
 use super::integrator::{
     attempt_step, Attempt, StateVector, Step, Tolerances, POSITION_LEN, STATE_LEN, TRANSLATION_LEN,
@@ -438,10 +438,10 @@ impl Run<'_> {
         }
     }
 
-    /// A point of the flight (a step's end or an event, `reached_by` the step that ended there)
-    /// taken into the summary's extremes; where a column peaks between the points around the one
-    /// before, the steps there are searched for its largest value.
-    fn take_point(&mut self, sample: Sample, reached_by: Option<&Step>, boundary: bool) -> Result<()> {
+    /// A point of the flight (a step's end or an event, `reached_by` the steps that ended
+    /// there) taken into the summary's extremes; where a column peaks between the points around
+    /// the one before, the steps there are searched for its largest value.
+    fn take_point(&mut self, sample: &Sample, reached_by: Option<Reached>, boundary: bool) -> Result<()> {
         let under_power = self.under_power(sample.0[0]);
         let Some(bracket) = self.extremes.add_point(sample, under_power, reached_by, boundary) else {
             return Ok(());
@@ -534,11 +534,11 @@ impl Run<'_> {
         index: Option<usize>,
         t: f64,
         y: &StateVector,
-        reached_by: Option<&Step>,
+        reached_by: Option<Reached>,
     ) -> Result<()> {
         let sample = self.sample(t, y, true)?;
         self.record(sample);
-        self.take_point(sample, reached_by, true)?;
+        self.take_point(&sample, reached_by, true)?;
         self.events.push(Event { kind, index, time_s: t, sample });
         if kind == EventKind::Burnout && self.burnout_s.is_none() {
             self.burnout_s = Some(t);
@@ -569,13 +569,13 @@ impl Run<'_> {
     }
 
     /// The point at the end of `step`, at `t1`: a row too when rows are kept at every step.
-    fn step_end(&mut self, step: &Step, t1: f64, at_node: bool) -> Result<()> {
+    fn step_end(&mut self, reached: Reached, t1: f64, at_node: bool) -> Result<()> {
         let row_too = self.interval_s.is_none() && self.keep == Keep::Recording;
-        let sample = self.sample_as(t1, &step.y1, false, row_too)?;
+        let sample = self.sample_as(t1, &reached.step.y1, false, row_too)?;
         if row_too {
             self.record(sample);
         }
-        self.take_point(sample, Some(step), at_node)
+        self.take_point(&sample, Some(reached), at_node)
     }
 
     /// The earliest event crossing inside `step`.
@@ -662,6 +662,10 @@ impl Run<'_> {
         // A millisecond: short beside the thrust's rise, so no trial stage strays far; the
         // controller lengthens it tenfold a step at most.
         let mut h = FIRST_STEP_S;
+        // The last two accepted steps: each attempt is written over the older, so the one
+        // before stays for the summary's between-step search.
+        let mut steps = [Step::default(); 2];
+        let mut latest = 0;
         while !self.ended {
             if t > self.max_time_s {
                 return Err(HprError::Integration(format!(
@@ -693,12 +697,14 @@ impl Run<'_> {
             // On the rail and under canopy the attitude and rates are held (their derivatives
             // +0), and the stepper leaves their arithmetic out, the same step bit for bit.
             // At the terminal velocity the velocity is held too, and set after the step.
+            let slot = 1 - latest;
+            let out = &mut steps[slot];
             let stepped = if held_velocity {
-                attempt_step::<POSITION_LEN, _>(&mut rhs, t, &y, &f, h_try, &tolerances)
+                attempt_step::<POSITION_LEN, _>(&mut rhs, t, &y, &f, h_try, &tolerances, out)
             } else if held_attitude {
-                attempt_step::<TRANSLATION_LEN, _>(&mut rhs, t, &y, &f, h_try, &tolerances)
+                attempt_step::<TRANSLATION_LEN, _>(&mut rhs, t, &y, &f, h_try, &tolerances, out)
             } else {
-                attempt_step::<STATE_LEN, _>(&mut rhs, t, &y, &f, h_try, &tolerances)
+                attempt_step::<STATE_LEN, _>(&mut rhs, t, &y, &f, h_try, &tolerances, out)
             };
             let attempt = match stepped {
                 // A trial stage of a long step can stray where a model refuses (below the
@@ -710,7 +716,7 @@ impl Run<'_> {
                 }
                 other => other?,
             };
-            let (mut step, next_h) = match attempt {
+            let next_h = match attempt {
                 Attempt::Rejected { retry_h } => {
                     if retry_h < 1e-12 {
                         return Err(HprError::Integration(format!("the step length fell below 1e-12 s at {t:.6} s")));
@@ -718,16 +724,19 @@ impl Run<'_> {
                     h = retry_h;
                     continue;
                 }
-                Attempt::Accepted { step, next_h } => (step, next_h),
+                Attempt::Accepted { next_h } => next_h,
             };
             h = next_h;
-            if let Some((te, crossing)) = self.earliest_crossing(&step) {
-                self.grid_rows_in(&step, te)?;
+            latest = slot;
+            let [first, second] = &mut steps;
+            let (step, previous) = if slot == 0 { (first, &*second) } else { (second, &*first) };
+            if let Some((te, crossing)) = self.earliest_crossing(step) {
+                self.grid_rows_in(step, te)?;
                 y = step.interpolate(te);
                 normalise(&mut y);
                 self.dynamics.settle(te, &mut y)?;
                 t = te;
-                self.handle_crossing(crossing, t, &y, &step)?;
+                self.handle_crossing(crossing, t, &y, Reached { step, previous })?;
                 f = self.evaluate(t, &y)?.1;
                 // The equations may have changed here: start again with a short step.
                 h = h.min(FIRST_STEP_S);
@@ -735,8 +744,9 @@ impl Run<'_> {
             }
             let t1 = if reaches_node { next_node } else { step.t1() };
             self.dynamics.settle(t1, &mut step.y1)?;
-            self.grid_rows_in(&step, t1)?;
-            self.step_end(&step, t1, reaches_node)?;
+            let step = &*step;
+            self.grid_rows_in(step, t1)?;
+            self.step_end(Reached { step, previous }, t1, reaches_node)?;
             y = step.y1;
             normalise(&mut y);
             t = t1;
@@ -758,7 +768,7 @@ impl Run<'_> {
     }
 
     /// The event of `crossing` at `(t, y)`, inside `step`.
-    fn handle_crossing(&mut self, crossing: Crossing, t: f64, y: &StateVector, step: &Step) -> Result<()> {
+    fn handle_crossing(&mut self, crossing: Crossing, t: f64, y: &StateVector, step: Reached) -> Result<()> {
         match crossing {
             Crossing::RailExit => {
                 self.push_event(EventKind::RailExit, None, t, y, Some(step))?;
@@ -794,7 +804,7 @@ impl Run<'_> {
         Ok(())
     }
 
-    fn fire(&mut self, index: usize, t: f64, y: &StateVector, reached_by: Option<&Step>) -> Result<()> {
+    fn fire(&mut self, index: usize, t: f64, y: &StateVector, reached_by: Option<Reached>) -> Result<()> {
         if self.canopies[index] != Canopy::Waiting {
             return Ok(());
         }

@@ -64,11 +64,12 @@ pub trait Atmosphere: Debug + Send + Sync {
     /// The air at the context's height.
     fn air(&self, context: &AtmosphereContext) -> Result<AirState>;
 
-    /// True when a flight may ask the model at three heights 40 m apart and interpolate between
-    /// them (a quadratic in height) instead of asking it at every height it passes. That is fair
-    /// only for air that varies smoothly, as e^(−h/H) with H near 8 km, where the interpolation
-    /// is off by about (20 m/H)³/6 ≈ 3e-9 of itself; a model with a step or a kink inside tens of
-    /// metres would be blurred across it. False by default: a model is asked exactly as written.
+    /// True when a flight may ask the model once at each height of a grid 20 m apart and
+    /// interpolate between them (the quadratic through the three nearest) instead of asking it
+    /// at every height it passes. That is fair only for air that varies smoothly, as e^(−h/H)
+    /// with H near 8 km, where the interpolation is off by at most about 0.0625·(20 m/H)³ ≈ 1e-9
+    /// of itself; a model with a step or a kink inside tens of metres would be blurred across
+    /// it. False by default: a model is asked exactly as written.
     fn may_be_interpolated(&self) -> bool {
         false
     }

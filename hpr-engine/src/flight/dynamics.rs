@@ -475,9 +475,9 @@ impl<'a> Dynamics<'a> {
         if !self.at_terminal_velocity {
             return Ok(());
         }
-        let saved = self.cache.clone();
+        let saved = self.cache.approximations();
         let settled = self.settle(time_s, y);
-        self.cache.restore_approximations(&saved);
+        self.cache.restore_approximations(saved);
         settled
     }
 
@@ -601,10 +601,10 @@ impl<'a> Dynamics<'a> {
     /// [`Dynamics::evaluate`] for a recording row between steps: the model patches it makes or
     /// moves are put back afterwards, so the flight does not depend on where it is recorded.
     pub fn evaluate_detached(&mut self, time_s: f64, y: &StateVector) -> Result<Evaluation> {
-        let (saved, last) = (self.cache.clone(), self.last);
+        let (saved, last) = (self.cache.approximations(), self.last);
         let mut dy = [0.0; super::integrator::STATE_LEN];
         let evaluation = self.evaluate(time_s, y, &mut dy);
-        self.cache.restore_approximations(&saved);
+        self.cache.restore_approximations(saved);
         self.last = last;
         evaluation
     }

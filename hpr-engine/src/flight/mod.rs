@@ -18,6 +18,7 @@
 //! # Ok(()) }
 //! ```
 
+mod air_grid;
 mod bodies;
 mod dynamics;
 mod events;

@@ -9,19 +9,19 @@
 //! [`Gravity::may_be_linearised`], [`crate::airframe::Airframe::inertia_rate_may_be_reused`]);
 //! any other model is asked exactly as written, at every question.
 //!
-//! The approximations carry over from step to step (a patch is made afresh only when the flight
-//! leaves it), so where a patch is centred depends on the path flown, the same on every run. A
-//! recording row between steps puts the approximations back as they were
+//! The air is read off a fixed height grid ([`super::air_grid`]), the same at a height however
+//! the flight came there. The gravity patch and the inertia rate carry over from step to step
+//! (made afresh only when the flight leaves them), so where they are taken depends on the path
+//! flown, the same on every run. A recording row between steps puts those back as they were
 //! ([`ModelCache::restore_approximations`]), so the flight does not depend on where it is
 //! recorded.
 
 use nalgebra::Matrix3;
 
+use super::air_grid::AirGrid;
 use crate::airframe::{Airframe, MassProperties};
 use hpr_api::{AirState, Atmosphere, AtmosphereContext, Gravity, GravityContext, Result, Site, Vector3};
 
-/// Half the height an air patch spans, m.
-const AIR_PATCH_HALF_WIDTH_M: f64 = 20.0;
 /// How far from its origin a gravity patch is used, m.
 const GRAVITY_PATCH_RADIUS_M: f64 = 100.0;
 /// The finite-difference step of a gravity patch's gradient, m.
@@ -31,13 +31,6 @@ const GRAVITY_GRADIENT_STEP_M: f64 = 50.0;
 const INERTIA_RATE_HALF_SPAN_S: f64 = 1e-4;
 /// How long one inertia rate serves, s: İ changes with the mass flow, over tenths of a second.
 const INERTIA_RATE_REUSE_S: f64 = 5e-3;
-
-/// The air at three heights, a patch's centre and ± its half-width.
-#[derive(Debug, Clone, Copy)]
-struct AirPatch {
-    centre_m: f64,
-    states: [AirState; 3],
-}
 
 /// Gravity near a point: its value there and its gradient.
 #[derive(Debug, Clone, Copy)]
@@ -54,11 +47,17 @@ pub struct ModelCache {
     linearise_gravity: bool,
     reuse_inertia_rate: bool,
     burnout_s: f64,
-    air_patch: Option<AirPatch>,
-    gravity_patch: Option<GravityPatch>,
-    inertia_rate: Option<(f64, Vector3)>,
+    air_grid: AirGrid,
+    approximations: Approximations,
     burning_at: Option<(f64, MassProperties, f64)>,
     after_burnout: Option<MassProperties>,
+}
+
+/// The approximations that depend on the path flown, which a row between steps puts back.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Approximations {
+    gravity_patch: Option<GravityPatch>,
+    inertia_rate: Option<(f64, Vector3)>,
 }
 
 impl ModelCache {
@@ -69,56 +68,33 @@ impl ModelCache {
             linearise_gravity: gravity.may_be_linearised(),
             reuse_inertia_rate: airframe.inertia_rate_may_be_reused(),
             burnout_s: airframe.burnout_time_s(),
-            air_patch: None,
-            gravity_patch: None,
-            inertia_rate: None,
+            air_grid: AirGrid::default(),
+            approximations: Approximations::default(),
             burning_at: None,
             after_burnout: None,
         }
     }
 
-    /// Puts back the approximations `saved` held (the exact answers kept stay as they are).
-    pub fn restore_approximations(&mut self, saved: &ModelCache) {
-        self.air_patch = saved.air_patch;
-        self.gravity_patch = saved.gravity_patch;
-        self.inertia_rate = saved.inertia_rate;
+    /// The approximations that depend on the path flown, to put back with
+    /// [`ModelCache::restore_approximations`].
+    pub fn approximations(&self) -> Approximations {
+        self.approximations
     }
 
-    /// The air at `height_m` above sea level. For a model that may be interpolated, from a
-    /// quadratic patch: the model asked at three heights [`AIR_PATCH_HALF_WIDTH_M`] apart and
-    /// interpolated between them, made afresh outside them; a height where the model refuses a
-    /// neighbour is asked directly.
+    /// Puts back the approximations `saved` held (the exact answers kept, and the air grid,
+    /// which is the same whatever the path, stay as they are).
+    pub fn restore_approximations(&mut self, saved: Approximations) {
+        self.approximations = saved;
+    }
+
+    /// The air at `height_m` above sea level. For a model that may be interpolated, from the
+    /// flight's air grid ([`super::air_grid`]); any other is asked at the height itself.
     #[inline(always)]
     pub fn air(&mut self, atmosphere: &dyn Atmosphere, height_m: f64) -> Result<AirState> {
-        let at = |h: f64| atmosphere.air(&AtmosphereContext { height_m: h });
         if !self.interpolate_air {
-            return at(height_m);
+            return atmosphere.air(&AtmosphereContext { height_m });
         }
-        if let Some(patch) = &self.air_patch {
-            let u = (height_m - patch.centre_m) / AIR_PATCH_HALF_WIDTH_M;
-            if u.abs() <= 1.0 {
-                // Lagrange weights of the three heights at −δ, 0, +δ.
-                let (below, centre, above) = (0.5 * u * (u - 1.0), 1.0 - u * u, 0.5 * u * (u + 1.0));
-                let mix = |f: fn(&AirState) -> f64| {
-                    below * f(&patch.states[0]) + centre * f(&patch.states[1]) + above * f(&patch.states[2])
-                };
-                return Ok(AirState {
-                    temperature_k: mix(|a| a.temperature_k),
-                    pressure_pa: mix(|a| a.pressure_pa),
-                    density_kg_m3: mix(|a| a.density_kg_m3),
-                    speed_of_sound_m_s: mix(|a| a.speed_of_sound_m_s),
-                    viscosity_pa_s: mix(|a| a.viscosity_pa_s),
-                });
-            }
-        }
-        let centre = at(height_m)?;
-        match (at(height_m - AIR_PATCH_HALF_WIDTH_M), at(height_m + AIR_PATCH_HALF_WIDTH_M)) {
-            (Ok(below), Ok(above)) => {
-                self.air_patch = Some(AirPatch { centre_m: height_m, states: [below, centre, above] })
-            }
-            _ => self.air_patch = None,
-        }
-        Ok(centre)
+        self.air_grid.air(atmosphere, height_m)
     }
 
     /// Gravity at `position` (ENU, m, from the pad at `site`). For a model that may be
@@ -131,7 +107,7 @@ impl ModelCache {
         if !self.linearise_gravity {
             return at(position);
         }
-        if let Some(patch) = &self.gravity_patch {
+        if let Some(patch) = &self.approximations.gravity_patch {
             let offset = position - patch.origin;
             if offset.norm_squared() < GRAVITY_PATCH_RADIUS_M * GRAVITY_PATCH_RADIUS_M {
                 return Ok(patch.value + patch.gradient * offset);
@@ -144,7 +120,7 @@ impl ModelCache {
             shifted[axis] += GRAVITY_GRADIENT_STEP_M;
             gradient.set_column(axis, &((at(shifted)? - value) / GRAVITY_GRADIENT_STEP_M));
         }
-        self.gravity_patch = Some(GravityPatch { origin: position, value, gradient });
+        self.approximations.gravity_patch = Some(GravityPatch { origin: position, value, gradient });
         Ok(value)
     }
 
@@ -176,7 +152,7 @@ impl ModelCache {
     /// difference over ±[`INERTIA_RATE_HALF_SPAN_S`]; where the airframe allows it, one value
     /// serves [`INERTIA_RATE_REUSE_S`].
     pub fn inertia_rate(&mut self, airframe: &dyn Airframe, time_s: f64) -> Result<Vector3> {
-        if let Some((at_s, rate)) = self.inertia_rate {
+        if let Some((at_s, rate)) = self.approximations.inertia_rate {
             if self.reuse_inertia_rate && (time_s - at_s).abs() < INERTIA_RATE_REUSE_S {
                 return Ok(rate);
             }
@@ -187,7 +163,7 @@ impl ModelCache {
         let transverse = (after.inertia_transverse_kg_m2 - before.inertia_transverse_kg_m2) / span_s;
         let axial = (after.inertia_axial_kg_m2 - before.inertia_axial_kg_m2) / span_s;
         let rate = Vector3::new(transverse, transverse, axial);
-        self.inertia_rate = Some((time_s, rate));
+        self.approximations.inertia_rate = Some((time_s, rate));
         Ok(rate)
     }
 }

@@ -6,10 +6,10 @@
 #
 #     scripts/instructions-per-flight.sh [K] [CASE ...]
 #
-# With no cases it counts the chapter's: Calisto's summary flight (descent integrated and at
-# the terminal velocity), its recorded flight, the main's sizes, the first rocket in 1 to 16
-# tubes, and a dispersed Monte Carlo flight; then the slopes (instructions a second of descent,
-# a component, a recorded row). Needs valgrind (`apt-get install valgrind`).
+# With no cases it counts the chapter's: Calisto's summary flight (descent at the terminal
+# velocity, the default, and integrated), its recorded flight, the main's sizes, the first rocket
+# in 1 to 16 tubes, and a dispersed Monte Carlo flight; then the slopes (instructions a second of
+# descent, a component, a recorded row). Needs valgrind (`apt-get install valgrind`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 extra="${1:-10}"
@@ -20,12 +20,12 @@ binary=$(cargo bench -p hpr-engine --bench flight_counts --no-run 2>&1 | sed -n 
 slopes=false
 if [ $# -eq 0 ]; then
   slopes=true
-  set -- "calisto" "calisto terminal" "calisto-recorded" "interval:0.01" \
-    "main:2.5" "main:2.5 terminal" "main:40" "main:40 terminal" \
-    "tubes:1" "tubes:4" "tubes:16" "mc" "mc terminal"
+  set -- "calisto" "calisto integrated" "calisto-recorded" "interval:0.01" \
+    "main:2.5" "main:2.5 integrated" "main:40" "main:40 integrated" \
+    "tubes:1" "tubes:4" "tubes:16" "mc" "mc integrated"
 fi
 declare -A per_flight landing rows
-count() { # CASE N [terminal] -> "instructions landing rows"
+count() { # CASE N [integrated] -> "instructions landing rows"
   local out
   out=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$binary" "$@" 2>&1)
   echo "$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' <<<"$out") $(sed -n 's/^landing_s \([0-9.]*\) rows \([0-9]*\)$/\1 \2/p' <<<"$out")"
@@ -43,9 +43,9 @@ done
 if $slopes; then
   slope() { echo "(${per_flight[$2]} - ${per_flight[$1]}) / ($3)" | bc -l; }
   printf 'a second of descent under the main, integrated: %.0f instructions\n' \
-    "$(slope "main:2.5" "main:40" "${landing[main:40]} - ${landing[main:2.5]}")"
+    "$(slope "main:2.5 integrated" "main:40 integrated" "${landing[main:40 integrated]} - ${landing[main:2.5 integrated]}")"
   printf 'a second of descent under the main, terminal:   %.0f instructions\n' \
-    "$(slope "main:2.5 terminal" "main:40 terminal" "${landing[main:40 terminal]} - ${landing[main:2.5 terminal]}")"
+    "$(slope "main:2.5" "main:40" "${landing[main:40]} - ${landing[main:2.5]}")"
   printf 'a body tube (1 to 16):                          %.0f instructions (%.1f%% of one tube'"'"'s flight)\n' \
     "$(slope "tubes:1" "tubes:16" 15)" "$(echo "100 * (${per_flight[tubes:16]} - ${per_flight[tubes:1]}) / 15 / ${per_flight[tubes:1]}" | bc -l)"
   printf 'a recorded row (a row a step to every 0.01 s):  %.0f instructions\n' \

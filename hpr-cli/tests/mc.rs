@@ -127,12 +127,16 @@ fn the_descent_flown_at_the_terminal_velocity_lands_where_the_integrated_one_doe
     let (east_t, north_t, _) = landing("terminal");
     let apart_m = (east - east_t).hypot(north - north_t);
     assert!(apart_m < 0.005 * distance, "{apart_m} m apart of a {distance} m drift");
-    let output = hpr(&["mc", "--runs", "3", "--descent", "terminal", "--wind-sd", "0.2"]);
+    let output = hpr(&["mc", "--runs", "3", "--descent", "integrated", "--wind-sd", "0.2"]);
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    // The terminal descent is the default.
+    let default = hpr(&["sim", "--json"]);
+    let terminal = hpr(&["sim", "--descent", "terminal", "--json"]);
+    assert_eq!(default.stdout, terminal.stdout);
     let output = hpr(&["sim", "--descent", "fast"]);
     assert!(!output.status.success());
     let error = String::from_utf8_lossy(&output.stderr);
-    assert!(error.contains("--descent must be `integrated` or `terminal`, got `fast`"), "{error}");
+    assert!(error.contains("--descent must be `terminal` or `integrated`, got `fast`"), "{error}");
 }
 
 const ENSEMBLE: &str =

@@ -15,7 +15,7 @@ mod support;
 
 use std::time::Instant;
 
-use hpr_engine::flight::{FlightOptions, RailExit};
+use hpr_engine::flight::{DescentModel, FlightOptions, RailExit};
 use hpr_engine::monte_carlo::{MonteCarlo, MonteCarloOptions};
 
 /// The median time of one flight of `case`, s.
@@ -37,8 +37,8 @@ fn median_flight_s(case: &support::Case) -> f64 {
     times[4]
 }
 
-fn row(label: &str, name: &str, terminal: bool) {
-    let case = support::Case::named(name, terminal).expect("a case");
+fn row(label: &str, name: &str, descent: DescentModel) {
+    let case = support::Case::named(name, descent).expect("a case");
     let landing_s = case.fly();
     let rows = case.rows();
     let time_s = median_flight_s(&case);
@@ -54,19 +54,19 @@ fn main() {
     println!("load average before: {}", support::load_average());
     println!("-- per flight against its duration (Calisto's main, summary only)");
     for area in ["2.5", "5", "10", "20", "40"] {
-        for (terminal, how) in [(false, "integrated"), (true, "terminal")] {
-            row(&format!("main {area} m², descent {how}"), &format!("main:{area}"), terminal);
+        for (descent, how) in [(DescentModel::Integrated, "integrated"), (DescentModel::Terminal, "terminal")] {
+            row(&format!("main {area} m², descent {how}"), &format!("main:{area}"), descent);
         }
     }
     println!("-- per flight against the components (the first rocket's body tube in K tubes)");
     for tubes in [1, 4, 16] {
-        row(&format!("{tubes} body tubes"), &format!("tubes:{tubes}"), false);
+        row(&format!("{tubes} body tubes"), &format!("tubes:{tubes}"), DescentModel::Terminal);
     }
     println!("-- per flight against the recording interval (Calisto, every row recorded)");
-    row("summary only (a Monte Carlo's flight)", "calisto", false);
-    row("a row every step", "calisto-recorded", false);
+    row("summary only (a Monte Carlo's flight)", "calisto", DescentModel::Terminal);
+    row("a row every step", "calisto-recorded", DescentModel::Terminal);
     for interval in ["1", "0.1", "0.01", "0.001"] {
-        row(&format!("a row every {interval} s"), &format!("interval:{interval}"), false);
+        row(&format!("a row every {interval} s"), &format!("interval:{interval}"), DescentModel::Terminal);
     }
     println!("-- a Monte Carlo run against its runs (dispersed Calisto, all cores)");
     let (rocket, environment, options) = support::calisto();

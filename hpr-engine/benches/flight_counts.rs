@@ -3,13 +3,14 @@
 //! difference in flights, is the cost of one flight with the start-up taken out.
 //! `scripts/instructions-per-flight.sh` does that for the Performance chapter's cases.
 //!
-//!     flight_counts CASE N [terminal]
+//!     flight_counts CASE N [integrated]
 //!
 //! CASE is one of `support::Case`'s (`calisto`, `calisto-recorded`, `interval:S`, `main:A`,
 //! `tubes:K`), flown N times, or `mc`: a Monte Carlo of N dispersed Calisto flights as
-//! `validation/rocketpy/speed_ratio_mc.py` flies it, on one thread. `terminal` flies the descent
-//! at the terminal velocity (`DescentModel::Terminal`). Under `cargo bench` (no arguments of its
-//! own) it flies Calisto once.
+//! `validation/rocketpy/speed_ratio_mc.py` flies it, on one thread. The descent is flown at the
+//! terminal velocity (`DescentModel::Terminal`, the default); `integrated` flies it integrated
+//! (`DescentModel::Integrated`). Under `cargo bench` (no arguments of its own) it flies Calisto
+//! once.
 
 mod support;
 
@@ -21,13 +22,13 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with("--")).collect();
     let what = args.first().map(String::as_str).unwrap_or("calisto");
     let count: usize = args.get(1).and_then(|n| n.parse().ok()).unwrap_or(1);
-    let terminal = args.get(2).map(String::as_str) == Some("terminal");
+    let descent = match args.get(2).map(String::as_str) {
+        Some("integrated") => DescentModel::Integrated,
+        _ => DescentModel::Terminal,
+    };
     if what == "mc" {
-        let (rocket, environment, mut options) = support::calisto();
-        if terminal {
-            options.descent = DescentModel::Terminal;
-        }
-        let flight = FlightOptions { rail_exit: RailExit::AftGuide, ..options };
+        let (rocket, environment, options) = support::calisto();
+        let flight = FlightOptions { rail_exit: RailExit::AftGuide, descent, ..options };
         let site = environment.with_constant_wind(5.0, 270.0).expect("the wind");
         let mc = MonteCarloOptions { runs: count, seed: 2026, dispersion: support::speed_ratio_dispersion(), flight };
         let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a pool");
@@ -35,7 +36,7 @@ fn main() {
         std::hint::black_box(run);
         return;
     }
-    let case = support::Case::named(what, terminal).unwrap_or_else(|| panic!("no case `{what}`"));
+    let case = support::Case::named(what, descent).unwrap_or_else(|| panic!("no case `{what}`"));
     // What the flight is, for the script's slopes (both counts it takes include this alike).
     println!("landing_s {:.1} rows {}", case.fly(), case.rows());
     for _ in 0..count {

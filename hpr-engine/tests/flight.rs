@@ -9,7 +9,7 @@ use flight_support::{world, TestBody, UniformGravity, G_M_S2};
 use hpr_api::{build_model, AnyModel, ModelKind, Site, Vector3};
 use hpr_engine::airframe::Trigger;
 use hpr_engine::environment::Environment;
-use hpr_engine::flight::{EventKind, Flight, FlightOptions};
+use hpr_engine::flight::{DescentModel, EventKind, Flight, FlightOptions};
 
 fn options(inclination_deg: f64, heading_deg: f64) -> FlightOptions {
     FlightOptions { inclination_deg, heading_deg, coriolis: false, ..FlightOptions::default() }
@@ -163,8 +163,9 @@ fn a_fall_from_apogee_under_canopy_follows_the_tanh_law() {
     let cd_s_m2 = 2.0 * body.dry_mass_kg * G_M_S2 / (density * terminal_m_s * terminal_m_s);
     let body = body.with_parachute(cd_s_m2, Trigger::Apogee, 0.0);
     // At the default 1 mm absolute tolerance the transient as the canopy opens leaves the fall
-    // about a millimetre out; at a micrometre the fall must match to a microsecond.
-    let tight = FlightOptions { absolute_tolerance: 1e-6, ..options(90.0, 0.0) };
+    // about a millimetre out; at a micrometre the fall must match to a microsecond. The law is
+    // the integrated descent's (the terminal one skips the last of the transient).
+    let tight = FlightOptions { absolute_tolerance: 1e-6, descent: DescentModel::Integrated, ..options(90.0, 0.0) };
     let flight = Flight::new(&body, &world(density, 90.0, 0.0), 2.0, tight).unwrap();
     let (t_apogee, height) = (flight.apogee_time_s(), flight.apogee_m());
     // The drag before apogee is zero (no C_D0), so the apogee is the vacuum one.
@@ -198,8 +199,9 @@ fn a_steady_descent_in_the_standard_atmosphere_reaches_the_rate_its_drag_area_pr
     let cd_s_m2 = 1.0;
     let body = TestBody::finned().with_parachute(cd_s_m2, Trigger::Apogee, 0.0);
     // Tight tolerances: at the default 1 mm/s the step controller rides the explicit method's
-    // stability bound under canopy and the rate wanders by about that much.
-    let tight = FlightOptions { absolute_tolerance: 1e-6, ..options(90.0, 0.0) };
+    // stability bound under canopy and the rate wanders by about that much (the descent
+    // integrated, whose lag behind the thickening air the tolerance below allows for).
+    let tight = FlightOptions { absolute_tolerance: 1e-6, descent: DescentModel::Integrated, ..options(90.0, 0.0) };
     let flight = Flight::new(&body, &environment, 2.0, tight).unwrap();
     // Physics reference §1.5: ρ = 1.06865 kg/m³ at 1400 m; v = √(2 m g / (ρ C_D S)).
     let predicted = (2.0 * body.dry_mass_kg * G_M_S2 / (1.06865 * cd_s_m2)).sqrt();

@@ -1,7 +1,8 @@
-//! The descent flown at the terminal velocity (`DescentModel::Terminal`) against the descent
-//! integrated as it is: the landing within 0.5% of the drift, in a tenth of the steps. The
-//! numbers printed here are the book's Recovery chapter's (`cargo test -p hpr-engine --test
-//! flight_terminal_descent -- --nocapture`).
+//! The descent flown at the terminal velocity (`DescentModel::Terminal`, the default) against
+//! the descent integrated as it is (`DescentModel::Integrated`): the landing within 0.5% of the
+//! drift, in fewer than half the steps, and the ground hit no further past the ground than a
+//! millisecond's descent. The numbers printed here are the book's Recovery chapter's (`cargo
+//! test -p hpr-engine --test flight_terminal_descent -- --nocapture`).
 
 #![allow(clippy::unwrap_used)] // tests may unwrap: a failure is the message
 
@@ -36,13 +37,31 @@ fn descent_rows(flight: &Flight) -> usize {
     flight.column("time_s").unwrap().iter().filter(|&&t| t > deployed_s).count()
 }
 
+/// The ground hit is found inside the step that crosses the ground, as every event is: the
+/// state handed on lies past the ground by no more than a millisecond's descent.
+fn ground_hit_within_a_millisecond(name: &str, flight: &Flight) {
+    let hit = flight.events().iter().find(|e| e.kind == EventKind::GroundHit).unwrap();
+    let height_m = hit.sample.get("height_above_ground_m").unwrap();
+    let rate_m_s = -hit.sample.get("velocity_up_m_s").unwrap();
+    assert!(
+        height_m <= 0.0 && -height_m <= 1e-3 * rate_m_s,
+        "{name}: the ground hit at {height_m} m falling at {rate_m_s} m/s"
+    );
+}
+
 /// Flies `rocket` both ways and checks the terminal descent's landing against the integrated
 /// one's: within 0.5% of the drift (the landing's distance from the pad), in fewer steps.
 fn compare(name: &str, rocket: &Rocket, site: &Environment, rail_m: f64, options: FlightOptions) {
     hpr_models::link();
-    let integrated = Flight::new(rocket, site, rail_m, options.clone()).unwrap();
+    let integrated =
+        Flight::new(rocket, site, rail_m, FlightOptions { descent: DescentModel::Integrated, ..options.clone() })
+            .unwrap();
     let terminal =
-        Flight::new(rocket, site, rail_m, FlightOptions { descent: DescentModel::Terminal, ..options }).unwrap();
+        Flight::new(rocket, site, rail_m, FlightOptions { descent: DescentModel::Terminal, ..options.clone() })
+            .unwrap();
+    let default = Flight::new(rocket, site, rail_m, options).unwrap();
+    assert_eq!(default.to_json().unwrap(), terminal.to_json().unwrap(), "{name}: the terminal descent is the default");
+    ground_hit_within_a_millisecond(name, &terminal);
     let (a, b) = (integrated.landing(), terminal.landing());
     let miss_m = (a.east_m - b.east_m).hypot(a.north_m - b.north_m);
     let share = miss_m / a.distance_m;
@@ -94,7 +113,8 @@ fn a_staged_flights_bodies_land_where_they_do_integrated() {
     hpr_models::link();
     let rocket = example::two_stage_rocket().unwrap();
     let site = example::environment().unwrap();
-    let integrated = Flight::new(&rocket, &site, example::RAIL_LENGTH_M, example::flight_options()).unwrap();
+    let options = FlightOptions { descent: DescentModel::Integrated, ..example::flight_options() };
+    let integrated = Flight::new(&rocket, &site, example::RAIL_LENGTH_M, options).unwrap();
     let options = FlightOptions { descent: DescentModel::Terminal, ..example::flight_options() };
     let terminal = Flight::new(&rocket, &site, example::RAIL_LENGTH_M, options).unwrap();
     for (a, b) in integrated.bodies().iter().zip(terminal.bodies()) {

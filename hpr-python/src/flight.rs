@@ -4,7 +4,7 @@ use std::sync::Arc;
 
 use hpr_api::Drag;
 use hpr_api::HprError;
-use hpr_engine::flight::{Flight, FlightOptions, JetDamping, MomentReference, RailExit, COLUMNS};
+use hpr_engine::flight::{DescentModel, Flight, FlightOptions, JetDamping, MomentReference, RailExit, COLUMNS};
 use hpr_formats::flight_log::compare;
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -51,6 +51,11 @@ use crate::rocket::PyRocket;
 ///         (its moments about the centre of mass mirrored through the dry centre of mass,
 ///         RocketPy-Team/RocketPy#1186, and its quarter-strength jet damping), for comparisons
 ///         with RocketPy only.
+///     descent: how the descent under open canopies is flown: ``"terminal"`` (the default: at
+///         the terminal velocity once the canopies hold the rocket there, a third of the
+///         descent's steps or fewer, its landing within 0.5% of the drift of the integrated
+///         one's; the book's Recovery chapter) or ``"integrated"`` (the canopies' drag and
+///         gravity integrated as they are).
 ///
 /// Raises:
 ///     HprError: a value out of range, a drag function that can't be called or is given
@@ -66,7 +71,7 @@ pub struct PyFlight {
 #[pymethods]
 impl PyFlight {
     #[new]
-    #[pyo3(signature = (rocket, environment, rail_length_m, inclination_deg=90.0, heading_deg=0.0, interval_s=None, drag_table=None, drag=None, *, rail_exit="aft_guide", equations="hpr"))]
+    #[pyo3(signature = (rocket, environment, rail_length_m, inclination_deg=90.0, heading_deg=0.0, interval_s=None, drag_table=None, drag=None, *, rail_exit="aft_guide", equations="hpr", descent="terminal"))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         py: Python<'_>,
@@ -80,6 +85,7 @@ impl PyFlight {
         drag: Option<&Bound<'_, PyAny>>,
         rail_exit: &str,
         equations: &str,
+        descent: &str,
     ) -> PyResult<Self> {
         let drag_failure = Failure::default();
         let drag_model = drag_override(&rocket, drag_table, drag, &drag_failure)?;
@@ -92,6 +98,7 @@ impl PyFlight {
             rail_exit: rail_exit_named(rail_exit)?,
             moment_reference,
             jet_damping,
+            descent: descent_named(descent)?,
             ..FlightOptions::default()
         };
         let airframe = rocket.inner();
@@ -381,6 +388,15 @@ fn rail_exit_named(name: &str) -> PyResult<RailExit> {
         "aft_guide" => Ok(RailExit::AftGuide),
         "forward_guide" => Ok(RailExit::ForwardGuide),
         _ => Err(HprError::invalid(format!("rail_exit must be one of aft_guide, forward_guide, got `{name}`"))).py(),
+    }
+}
+
+/// The descent under canopy named `name`.
+fn descent_named(name: &str) -> PyResult<DescentModel> {
+    match hpr_models::normalise_choice(name).as_str() {
+        "terminal" => Ok(DescentModel::Terminal),
+        "integrated" => Ok(DescentModel::Integrated),
+        _ => Err(HprError::invalid(format!("descent must be one of terminal, integrated, got `{name}`"))).py(),
     }
 }
 

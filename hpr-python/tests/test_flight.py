@@ -1,6 +1,7 @@
 """hpr.Flight: its metrics, landing, events, recording and JSON, and the argument checks."""
 
 import json
+import math
 
 import numpy
 import pytest
@@ -177,6 +178,23 @@ def test_the_rail_exit_and_the_equations_are_named_choices(rocket, site):
         hpr.Flight(rocket, site, 1.8, equations="newton")
     with pytest.raises(TypeError):
         hpr.Flight(rocket, site, 1.8, 85.0, 270.0, None, None, None, "forward_guide")
+
+
+def test_the_descent_is_flown_at_the_terminal_velocity_unless_told_to_integrate_it(rocket, site):
+    default = hpr.Flight(rocket, site, 1.8)
+    terminal = hpr.Flight(rocket, site, 1.8, descent="terminal")
+    integrated = hpr.Flight(rocket, site, 1.8, descent="Integrated")
+    assert default.to_json() == terminal.to_json()
+    # The same flight to the first canopy; the landings within 0.5% of the drift.
+    assert integrated.apogee_m == default.apogee_m
+    miss_m = math.hypot(
+        integrated.landing["east_m"] - default.landing["east_m"],
+        integrated.landing["north_m"] - default.landing["north_m"],
+    )
+    assert miss_m < 0.005 * integrated.landing["distance_m"]
+    assert len(integrated) > len(default)
+    with pytest.raises(hpr.HprError, match="descent must be one of terminal, integrated, got `fast`"):
+        hpr.Flight(rocket, site, 1.8, descent="fast")
 
 
 def test_the_dry_centre_of_gravity_is_the_burnt_out_rockets(rocket):

@@ -87,10 +87,10 @@ pub struct SetupArgs {
     /// The drag table's power-on curve, flown while a motor burns (needs --drag-csv).
     #[arg(long = "drag-csv-on")]
     pub drag_csv_on: Option<PathBuf>,
-    /// How the descent under canopy is flown: `integrated` (its drag and gravity as they are) or
-    /// `terminal` (at the terminal velocity once the canopies hold the rocket there: a tenth of
-    /// the descent's steps; the book's Recovery chapter measures its landing).
-    #[arg(long, value_name = "integrated|terminal", default_value = "integrated")]
+    /// How the descent under canopy is flown: `terminal` (at the terminal velocity once the
+    /// canopies hold the rocket there: a third of the descent's steps or fewer; the book's
+    /// Recovery chapter measures its landing) or `integrated` (its drag and gravity as they are).
+    #[arg(long, value_name = "terminal|integrated", default_value = "terminal")]
     pub descent: String,
 }
 
@@ -228,7 +228,7 @@ fn descent_model(name: &str) -> Result<DescentModel> {
     match name {
         "integrated" => Ok(DescentModel::Integrated),
         "terminal" => Ok(DescentModel::Terminal),
-        other => Err(HprError::invalid(format!("--descent must be `integrated` or `terminal`, got `{other}`"))),
+        other => Err(HprError::invalid(format!("--descent must be `terminal` or `integrated`, got `{other}`"))),
     }
 }
 

@@ -145,8 +145,8 @@ pub struct Case {
 }
 
 impl Case {
-    /// The case `name`, its descent flown at the terminal velocity when `terminal`.
-    pub fn named(name: &str, terminal: bool) -> Option<Case> {
+    /// The case `name`, its descent flown as `descent` says.
+    pub fn named(name: &str, descent: hpr_engine::flight::DescentModel) -> Option<Case> {
         let (kind, value) = name.split_once(':').unwrap_or((name, ""));
         let number = value.parse::<f64>().ok();
         let (rocket, environment, rail_length_m, mut options, recorded) = match kind {
@@ -169,9 +169,7 @@ impl Case {
             }
             _ => return None,
         };
-        if terminal {
-            options.descent = hpr_engine::flight::DescentModel::Terminal;
-        }
+        options.descent = descent;
         Some(Case { rocket, environment, rail_length_m, options, recorded })
     }
 

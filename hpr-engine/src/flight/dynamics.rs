@@ -22,9 +22,9 @@
 //! - **Descent under canopy** ([`Dynamics::descent_acceleration`]): a point mass with the
 //!   attitude frozen, drag −½ρ(Σ C_D S)|v − w|(v − w) of every open canopy; added air mass is
 //!   left out, so the canopy opens faster than RocketPy's; the steady descent rate is the same.
-//!   With [`DescentModel::Terminal`], once the net acceleration is under 1% of gravity the
-//!   velocity is set to the terminal velocity at each position and only the position is
-//!   integrated ([`super::terminal_descent`]), until another canopy opens.
+//!   With [`DescentModel::Terminal`] (the default), once the net acceleration is under 1% of
+//!   gravity the velocity is set to the terminal velocity at each position and only the
+//!   position is integrated ([`super::terminal_descent`]), until another canopy opens.
 //!
 //! The zero-lift drag is always one [`Drag`] model: the one the flight is given, or the
 //! airframe's own. What the equations keep of the models' answers between evaluations is in one
@@ -226,12 +226,12 @@ pub struct Dynamics<'a> {
 pub enum DescentModel {
     /// The canopies' drag and gravity integrated as they are, the velocity relaxing to the
     /// terminal one: exact to the tolerances, and stiff (most of a flight's steps).
-    #[default]
     Integrated,
     /// Once the net acceleration is under 1% of gravity, the velocity set to the terminal
     /// velocity at each position and only the position integrated
-    /// ([`super::terminal_descent`]): about a tenth of the descent's steps, its landing within
-    /// what the book's Recovery chapter measures of the integrated one.
+    /// ([`super::terminal_descent`]): a third of the descent's steps or fewer, its landing
+    /// within what the book's Recovery chapter measures of the integrated one (the default).
+    #[default]
     Terminal,
 }
 
@@ -275,7 +275,7 @@ impl<'a> Dynamics<'a> {
             open_canopies: Vec::with_capacity(airframe.parachutes().len()),
             tumbling_drag_area_m2: 0.0,
             coasting_nose_first: false,
-            descent_model: DescentModel::Integrated,
+            descent_model: DescentModel::default(),
             ambient_pressure_thrust: true,
             at_terminal_velocity: false,
         }

@@ -95,8 +95,9 @@ pub struct FlightOptions {
     pub jet_damping: JetDamping,
     /// The point the aerodynamic moments are taken about (the centre of mass by default).
     pub moment_reference: MomentReference,
-    /// How the descent under canopy is flown: integrated as it is (by default), or at the
-    /// terminal velocity once the canopies hold the rocket there (a tenth of its steps).
+    /// How the descent under canopy is flown: at the terminal velocity once the canopies hold
+    /// the rocket there (by default: a third of its steps, its landing within 0.5% of the
+    /// drift of the integrated one's), or integrated as it is.
     pub descent: DescentModel,
 }
 
@@ -115,7 +116,7 @@ impl Default for FlightOptions {
             ambient_pressure_thrust: true,
             jet_damping: JetDamping::Full,
             moment_reference: MomentReference::CentreOfMass,
-            descent: DescentModel::Integrated,
+            descent: DescentModel::Terminal,
         }
     }
 }

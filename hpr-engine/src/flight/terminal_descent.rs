@@ -1,5 +1,6 @@
-//! The descent under canopy at its terminal velocity: a documented approximation a flight may
-//! choose ([`super::DescentModel::Terminal`]) in place of integrating the canopy's drag.
+//! The descent under canopy at its terminal velocity: a documented approximation a flight flies
+//! by default ([`super::DescentModel::Terminal`]) in place of integrating the canopy's drag
+//! ([`super::DescentModel::Integrated`] integrates it).
 //!
 //! Under an open canopy the velocity through the air relaxes to the one at which the drag
 //! balances gravity, ½ρ(Σ C_D S)|u|u/m = g, in a time τ = |u|/(2g) (0.3 s under a main falling

@@ -322,6 +322,7 @@ class Flight:
         *,
         rail_exit: str = "aft_guide",
         equations: str = "hpr",
+        descent: str = "terminal",
     ) -> Flight: ...
     @property
     def apogee_m(self) -> float: ...

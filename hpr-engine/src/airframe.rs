@@ -139,6 +139,12 @@ pub trait Airframe: Debug + Send + Sync {
     fn dry_cg_m(&self) -> f64;
     /// The total thrust along the body axis at a time since launch, N.
     fn thrust_n(&self, time_s: f64) -> Result<f64>;
+    /// [`Airframe::mass_properties`] and [`Airframe::thrust_n`] at one time, the same bit for bit
+    /// (a flight under power asks both at every new time). By default each is asked; a rocket
+    /// works both out of one state of each motor.
+    fn mass_and_thrust(&self, time_s: f64) -> Result<(MassProperties, f64)> {
+        Ok((self.mass_properties(time_s)?, self.thrust_n(time_s)?))
+    }
     /// What the air's pressure adds to [`Airframe::thrust_n`] at a time since launch, N: the
     /// motors' nozzles in air thinner than their thrust curves were measured in
     /// ([`hpr_models::motor::ambient_pressure_thrust_n`]). Zero by default (no nozzle known).

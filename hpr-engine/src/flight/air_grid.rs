@@ -29,6 +29,35 @@ fn quantities(air: &AirState) -> [f64; 5] {
     [air.temperature_k, air.pressure_pa, air.density_kg_m3, air.speed_of_sound_m_s, air.viscosity_pa_s]
 }
 
+/// The integer nearest `x` (|x| < 1e15), halves away from zero, as `f64::round` gives it: the
+/// whole part by truncation, then its exact remainder compared with a half (a call into the
+/// maths library, which `round` is on a plain x86-64 target, cost a tenth of a look-up).
+#[inline(always)]
+fn nearest(x: f64) -> i64 {
+    let whole = x as i64;
+    let fraction = x - whole as f64;
+    if fraction >= 0.5 {
+        whole + 1
+    } else if fraction <= -0.5 {
+        whole - 1
+    } else {
+        whole
+    }
+}
+
+/// The air `u` grid spacings from a grid height, from the quadratic centred there.
+#[inline(always)]
+fn evaluate(quadratic: &[[f64; 3]; 5], u: f64) -> AirState {
+    let at = |[c0, c1, c2]: [f64; 3]| c0 + u * (c1 + u * c2);
+    AirState {
+        temperature_k: at(quadratic[0]),
+        pressure_pa: at(quadratic[1]),
+        density_kg_m3: at(quadratic[2]),
+        speed_of_sound_m_s: at(quadratic[3]),
+        viscosity_pa_s: at(quadratic[4]),
+    }
+}
+
 /// The grid heights a flight has come near, from the lowest.
 #[derive(Debug, Clone, Default)]
 pub struct AirGrid {
@@ -71,23 +100,24 @@ impl AirGrid {
     /// nearest; where the model refuses one of them, the model asked at the height itself.
     pub fn air(&mut self, atmosphere: &dyn Atmosphere, height_m: f64) -> Result<AirState> {
         let scaled = height_m / AIR_GRID_M;
-        let k = scaled.round();
-        let u = scaled - k;
-        // Beyond the heights the grid keeps (or not a number) the model answers for itself.
-        let reach = if self.nodes.is_empty() { 0.0 } else { (k - self.first as f64).abs() };
-        if !(k.abs() < 1e15 && reach < MOST_NODES as f64) {
+        // Beyond what an index holds (or not a number) the model answers for itself.
+        if !(scaled.abs() < 1e15) {
             return atmosphere.air(&AtmosphereContext { height_m });
         }
-        let k = k as i64;
-        let quadratic = match self.node(k).quadratic {
-            Some(quadratic) => quadratic,
-            None => match self.quadratic_at(atmosphere, k) {
-                Ok(quadratic) => quadratic,
-                Err(_) => return atmosphere.air(&AtmosphereContext { height_m }),
-            },
-        };
-        let [t, p, rho, a, mu] = quadratic.map(|[c0, c1, c2]| c0 + u * (c1 + u * c2));
-        Ok(AirState { temperature_k: t, pressure_pa: p, density_kg_m3: rho, speed_of_sound_m_s: a, viscosity_pa_s: mu })
+        let k = nearest(scaled);
+        let u = scaled - k as f64;
+        // and beyond the heights the grid keeps.
+        if !self.nodes.is_empty() && (k - self.first).abs() >= MOST_NODES {
+            return atmosphere.air(&AtmosphereContext { height_m });
+        }
+        // Most questions fall near a grid height asked before: read its quadratic in place.
+        if let Some(Node { quadratic: Some(quadratic), .. }) = self.nodes.get(k.wrapping_sub(self.first) as usize) {
+            return Ok(evaluate(quadratic, u));
+        }
+        match self.quadratic_at(atmosphere, k) {
+            Ok(quadratic) => Ok(evaluate(&quadratic, u)),
+            Err(_) => atmosphere.air(&AtmosphereContext { height_m }),
+        }
     }
 
     /// The quadratic centred on grid index `k`, worked out and kept.
@@ -144,6 +174,13 @@ mod tests {
         assert!(worst < 2e-9, "the grid's air is {worst:e} off the model's");
         // and the grid is not exact, so the bound says something.
         assert!(worst > 1e-12, "{worst:e}");
+    }
+
+    #[test]
+    fn the_nearest_integer_is_rounds() {
+        for x in [0.0, 0.49999999999999994, 0.5, 1.5, 2.5, -0.5, -1.5, -2.4999999, 71.50000001, -1e14 - 0.5, 123.456] {
+            assert_eq!(nearest(x) as f64, f64::round(x), "{x}");
+        }
     }
 
     #[test]

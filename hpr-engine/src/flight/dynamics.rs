@@ -218,6 +218,9 @@ pub struct Dynamics<'a> {
     /// Under canopy at the terminal velocity ([`DescentModel::Terminal`]): the velocity is set
     /// from the position and only the position is integrated.
     pub at_terminal_velocity: bool,
+    /// An evaluation for a row between steps ([`Dynamics::evaluate_detached`]): what a row
+    /// records is worked out, the rotational equations (which no column reads) are not.
+    for_a_row: bool,
 }
 
 /// How a flight flies its descent under open canopies.
@@ -278,6 +281,7 @@ impl<'a> Dynamics<'a> {
             descent_model: DescentModel::default(),
             ambient_pressure_thrust: true,
             at_terminal_velocity: false,
+            for_a_row: false,
         }
     }
 
@@ -555,6 +559,11 @@ impl<'a> Dynamics<'a> {
             coefficients.roll_damping,
         );
         let mut rates = [0.0; 7];
+        if self.for_a_row {
+            // The rates' derivatives (and the inertia's rate under power) are left out: the
+            // row's columns are the forces', the same bit for bit.
+            return Ok((flow.body_to_launch * force_body / mass.mass_kg, rates));
+        }
         rates[..4].copy_from_slice(&state::quaternion_rate(&flow.attitude, omega));
         let inertia =
             Vector3::new(mass.inertia_transverse_kg_m2, mass.inertia_transverse_kg_m2, mass.inertia_axial_kg_m2);
@@ -599,11 +608,14 @@ impl<'a> Dynamics<'a> {
     }
 
     /// [`Dynamics::evaluate`] for a recording row between steps: the model patches it makes or
-    /// moves are put back afterwards, so the flight does not depend on where it is recorded.
+    /// moves are put back afterwards, so the flight does not depend on where it is recorded, and
+    /// the derivative it writes holds no rotational rates (a row reads none).
     pub fn evaluate_detached(&mut self, time_s: f64, y: &StateVector) -> Result<Evaluation> {
         let (saved, last) = (self.cache.approximations(), self.last);
         let mut dy = [0.0; super::integrator::STATE_LEN];
+        self.for_a_row = true;
         let evaluation = self.evaluate(time_s, y, &mut dy);
+        self.for_a_row = false;
         self.cache.restore_approximations(saved);
         self.last = last;
         evaluation

@@ -142,8 +142,7 @@ impl ModelCache {
                 return Ok((mass, Some(thrust)));
             }
         }
-        let mass = airframe.mass_properties(time_s)?;
-        let thrust = airframe.thrust_n(time_s)?;
+        let (mass, thrust) = airframe.mass_and_thrust(time_s)?;
         self.burning_at = Some((time_s, mass, thrust));
         Ok((mass, Some(thrust)))
     }

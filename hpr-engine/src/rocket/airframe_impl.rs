@@ -24,6 +24,10 @@ impl Airframe for Rocket {
         self.dry_mass_properties().map_or(self.compiled.structure.cg_m, |d| d.cg_m)
     }
 
+    fn mass_and_thrust(&self, time_s: f64) -> Result<(MassProperties, f64)> {
+        Rocket::mass_and_thrust(self, time_s)
+    }
+
     fn thrust_n(&self, time_s: f64) -> Result<f64> {
         let mut total = 0.0;
         for m in &self.compiled.motors {

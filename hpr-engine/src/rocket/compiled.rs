@@ -128,10 +128,12 @@ impl Compiled {
         })
     }
 
-    /// The motors' mass at `time_s` since launch.
-    pub fn motors_mass(&self, time_s: f64) -> Result<(MassElement, f64)> {
+    /// The motors' mass, mass flow and total thrust at `time_s` since launch (the thrust summed
+    /// as [`crate::airframe::Airframe::thrust_n`] sums it).
+    pub fn motors_mass(&self, time_s: f64) -> Result<(MassElement, f64, f64)> {
         let mut total = MassElement::ZERO;
         let mut flow = 0.0;
+        let mut thrust_n = 0.0;
         for m in &self.motors {
             let state = m.motor.state(time_s - m.ignition_s)?;
             let n = f64::from(m.count);
@@ -144,8 +146,9 @@ impl Compiled {
             };
             total = MassElement::sum([total, motor]);
             flow += n * state.mass_flow_kg_s;
+            thrust_n += n * state.thrust_n;
         }
-        Ok((total, flow))
+        Ok((total, flow, thrust_n))
     }
 }
 

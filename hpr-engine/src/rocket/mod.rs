@@ -271,8 +271,15 @@ impl Rocket {
 
     /// Mass, centre of mass and inertia at `time_s` since launch (motors light at 0 s).
     pub fn mass_properties(&self, time_s: f64) -> Result<MassProperties> {
+        Ok(self.mass_and_thrust(time_s)?.0)
+    }
+
+    /// [`Rocket::mass_properties`] and the motors' total thrust at `time_s` since launch, from
+    /// one state of each motor (a motor's state holds its thrust, the same bit for bit as its
+    /// thrust alone).
+    pub fn mass_and_thrust(&self, time_s: f64) -> Result<(MassProperties, f64)> {
         hpr_api::require_finite("a time", time_s, "s")?;
-        let (motors, flow) = self.compiled.motors_mass(time_s)?;
+        let (motors, flow, thrust_n) = self.compiled.motors_mass(time_s)?;
         let total = MassElement::sum([self.compiled.structure, motors]);
         if total.mass_kg.is_nan() || total.mass_kg <= 0.0 {
             return Err(HprError::invalid(format!(
@@ -280,20 +287,21 @@ impl Rocket {
                 self.design.name, total.mass_kg
             )));
         }
-        Ok(MassProperties {
+        let mass = MassProperties {
             mass_kg: total.mass_kg,
             mass_flow_kg_s: flow,
             cg_m: total.cg_m,
             inertia_axial_kg_m2: total.inertia_axial_kg_m2,
             inertia_transverse_kg_m2: total.inertia_transverse_kg_m2,
-        })
+        };
+        Ok((mass, thrust_n))
     }
 
     /// The dry rocket: the structure and the motors' burnt-out casings.
     pub fn dry_mass_properties(&self) -> Result<MassElement> {
         let burnt_out =
             self.compiled.motors.iter().map(|m| m.ignition_s + m.motor.burn_time_s()).fold(0.0, f64::max) + 1.0;
-        let (motors, _) = self.compiled.motors_mass(burnt_out)?;
+        let (motors, _, _) = self.compiled.motors_mass(burnt_out)?;
         Ok(MassElement::sum([self.compiled.structure, motors]))
     }
 

@@ -30,6 +30,9 @@ const EVENT_TOLERANCE_S: f64 = 1e-10;
 const ENDING_THRUST_NOTED_N: f64 = 1.0;
 /// The liftoff search's first scan step, s.
 const LIFTOFF_SCAN_S: f64 = 1e-3;
+/// How far past the ground, s, a step at the terminal velocity may reach: its stages are asked
+/// the air and wind no further below the ground than the descent covers in this time.
+const PAST_THE_GROUND_S: f64 = 1e-3;
 
 /// What a flight came to.
 pub struct Outcome {
@@ -675,6 +678,11 @@ impl Run<'_> {
             }
             let next_node = self.nodes.next_after(t);
             let mut h_try = h.min(MAX_STEP_S);
+            if self.dynamics.at_terminal_velocity && f[2] < 0.0 && y[2] > 0.0 {
+                // At the terminal velocity the height falls at a steady rate, and the step that
+                // crosses the ground ends a millisecond past it, not seconds (9 m) below it.
+                h_try = h_try.min(y[2] / -f[2] + PAST_THE_GROUND_S);
+            }
             let reaches_node = t + h_try >= next_node;
             if reaches_node {
                 h_try = next_node - t;

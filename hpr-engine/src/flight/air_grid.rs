@@ -101,7 +101,7 @@ impl AirGrid {
     pub fn air(&mut self, atmosphere: &dyn Atmosphere, height_m: f64) -> Result<AirState> {
         let scaled = height_m / AIR_GRID_M;
         // Beyond what an index holds (or not a number) the model answers for itself.
-        if !(scaled.abs() < 1e15) {
+        if scaled.is_nan() || scaled.abs() >= 1e15 {
             return atmosphere.air(&AtmosphereContext { height_m });
         }
         let k = nearest(scaled);

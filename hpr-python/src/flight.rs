@@ -52,8 +52,8 @@ use crate::rocket::PyRocket;
 ///         RocketPy-Team/RocketPy#1186, and its quarter-strength jet damping), for comparisons
 ///         with RocketPy only.
 ///     descent: how the descent under open canopies is flown: ``"terminal"`` (the default: at
-///         the terminal velocity once the canopies hold the rocket there, a third of the
-///         descent's steps or fewer, its landing within 0.5% of the drift of the integrated
+///         the terminal velocity once the canopies hold the rocket there, under half the
+///         descent's steps, its landing within 0.5% of the drift of the integrated
 ///         one's; the book's Recovery chapter) or ``"integrated"`` (the canopies' drag and
 ///         gravity integrated as they are).
 ///

@@ -88,7 +88,7 @@ pub struct SetupArgs {
     #[arg(long = "drag-csv-on")]
     pub drag_csv_on: Option<PathBuf>,
     /// How the descent under canopy is flown: `terminal` (at the terminal velocity once the
-    /// canopies hold the rocket there: a third of the descent's steps or fewer; the book's
+    /// canopies hold the rocket there: under half the descent's steps; the book's
     /// Recovery chapter measures its landing) or `integrated` (its drag and gravity as they are).
     #[arg(long, value_name = "terminal|integrated", default_value = "terminal")]
     pub descent: String,

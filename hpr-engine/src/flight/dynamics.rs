@@ -232,7 +232,7 @@ pub enum DescentModel {
     Integrated,
     /// Once the net acceleration is under 1% of gravity, the velocity set to the terminal
     /// velocity at each position and only the position integrated
-    /// ([`super::terminal_descent`]): a third of the descent's steps or fewer, its landing
+    /// ([`super::terminal_descent`]): under half the descent's steps, its landing
     /// within what the book's Recovery chapter measures of the integrated one (the default).
     #[default]
     Terminal,

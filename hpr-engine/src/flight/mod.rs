@@ -96,7 +96,7 @@ pub struct FlightOptions {
     /// The point the aerodynamic moments are taken about (the centre of mass by default).
     pub moment_reference: MomentReference,
     /// How the descent under canopy is flown: at the terminal velocity once the canopies hold
-    /// the rocket there (by default: a third of its steps, its landing within 0.5% of the
+    /// the rocket there (by default: under half its steps, its landing within 0.5% of the
     /// drift of the integrated one's), or integrated as it is.
     pub descent: DescentModel,
 }

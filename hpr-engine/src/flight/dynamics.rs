@@ -23,9 +23,9 @@
 //! - **Descent under canopy** ([`Dynamics::descent_acceleration`]): a point mass with the
 //!   attitude frozen, drag −½ρ(Σ C_D S)|v − w|(v − w) of every open canopy; added air mass is
 //!   left out, so the canopy opens faster than RocketPy's; the steady descent rate is the same.
-//!   With [`DescentModel::Terminal`], once the net acceleration is under 1% of gravity the
-//!   velocity is set to the terminal velocity at each position and only the position is
-//!   integrated ([`super::terminal_descent`]), until another canopy opens.
+//!   With [`DescentModel::Terminal`] (the default), once the net acceleration is under 1% of
+//!   gravity the velocity is set to the terminal velocity at each position and only the
+//!   position is integrated ([`super::terminal_descent`]), until another canopy opens.
 //!
 //! The zero-lift drag is always one [`Drag`] model: the one the flight is given, or the
 //! airframe's own. What the equations keep of the models' answers between evaluations is in one
@@ -216,6 +216,9 @@ pub struct Dynamics<'a> {
     /// Under canopy at the terminal velocity ([`DescentModel::Terminal`]): the velocity is set
     /// from the position and only the position is integrated.
     pub at_terminal_velocity: bool,
+    /// An evaluation for a row between steps ([`Dynamics::evaluate_detached`]): what a row
+    /// records is worked out, the rotational equations (which no column reads) are not.
+    for_a_row: bool,
 }
 
 /// How a flight flies its descent under open canopies.
@@ -224,12 +227,12 @@ pub struct Dynamics<'a> {
 pub enum DescentModel {
     /// The canopies' drag and gravity integrated as they are, the velocity relaxing to the
     /// terminal one: exact to the tolerances, and stiff (most of a flight's steps).
-    #[default]
     Integrated,
     /// Once the net acceleration is under 1% of gravity, the velocity set to the terminal
     /// velocity at each position and only the position integrated
-    /// ([`super::terminal_descent`]): about a tenth of the descent's steps, its landing within
-    /// what the book's Recovery chapter measures of the integrated one.
+    /// ([`super::terminal_descent`]): under half the descent's steps, its landing
+    /// within what the book's Recovery chapter measures of the integrated one (the default).
+    #[default]
     Terminal,
 }
 
@@ -272,9 +275,10 @@ impl<'a> Dynamics<'a> {
             phase: Phase::Rail,
             open_canopies: Vec::with_capacity(airframe.parachutes().len()),
             tumbling_drag_area_m2: 0.0,
-            descent_model: DescentModel::Integrated,
+            descent_model: DescentModel::default(),
             ambient_pressure_thrust: true,
             at_terminal_velocity: false,
+            for_a_row: false,
         }
     }
 
@@ -484,9 +488,9 @@ impl<'a> Dynamics<'a> {
         if !self.at_terminal_velocity {
             return Ok(());
         }
-        let saved = self.cache.clone();
+        let saved = self.cache.approximations();
         let settled = self.settle(time_s, y);
-        self.cache.restore_approximations(&saved);
+        self.cache.restore_approximations(saved);
         settled
     }
 
@@ -563,6 +567,11 @@ impl<'a> Dynamics<'a> {
             coefficients.roll_damping,
         );
         let mut rates = [0.0; 7];
+        if self.for_a_row {
+            // The rates' derivatives (and the inertia's rate under power) are left out: the
+            // row's columns are the forces', the same bit for bit.
+            return Ok((flow.body_to_launch * force_body / mass.mass_kg, rates));
+        }
         rates[..4].copy_from_slice(&state::quaternion_rate(&flow.attitude, omega));
         let inertia =
             Vector3::new(mass.inertia_transverse_kg_m2, mass.inertia_transverse_kg_m2, mass.inertia_axial_kg_m2);
@@ -597,12 +606,15 @@ impl<'a> Dynamics<'a> {
     }
 
     /// [`Dynamics::evaluate`] for a recording row between steps: the model patches it makes or
-    /// moves are put back afterwards, so the flight does not depend on where it is recorded.
+    /// moves are put back afterwards, so the flight does not depend on where it is recorded, and
+    /// the derivative it writes holds no rotational rates (a row reads none).
     pub fn evaluate_detached(&mut self, time_s: f64, y: &StateVector) -> Result<Evaluation> {
-        let (saved, last) = (self.cache.clone(), self.last);
+        let (saved, last) = (self.cache.approximations(), self.last);
         let mut dy = [0.0; super::integrator::STATE_LEN];
+        self.for_a_row = true;
         let evaluation = self.evaluate(time_s, y, &mut dy);
-        self.cache.restore_approximations(&saved);
+        self.for_a_row = false;
+        self.cache.restore_approximations(saved);
         self.last = last;
         evaluation
     }

@@ -6,7 +6,7 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyMapping;
 
-use super::{refuse_serde, Failure};
+use super::{kept_callable, refuse_serde, type_name, Failure};
 use crate::errors::hpr_error;
 
 /// The keys an atmosphere function's answer may hold: the two it must, then the three worked
@@ -28,20 +28,20 @@ pub struct PyAtmosphereFunction {
 impl PyAtmosphereFunction {
     /// Wraps `function`, which must be callable; its exceptions go to `failure`.
     pub fn new(function: &Bound<'_, PyAny>, failure: Failure) -> PyResult<Self> {
-        if !function.is_callable() {
-            let type_name = function.get_type().name()?.to_string();
-            return Err(hpr_error(format!(
-                "atmosphere must be an hpr.Atmosphere or a function atmosphere(height_m) -> dict, got a {type_name}"
-            )));
-        }
-        Ok(Self { function: function.clone().unbind(), failure })
+        Ok(Self {
+            function: kept_callable(
+                function,
+                "atmosphere must be an hpr.Atmosphere or a function atmosphere(height_m) -> dict",
+            )?,
+            failure,
+        })
     }
 
     /// Calls the function with the GIL held, checking its answer.
     fn call(&self, py: Python<'_>, height_m: f64) -> PyResult<AirState> {
         let answer = self.function.bind(py).call1((height_m,))?;
         let mapping = answer.downcast::<PyMapping>().map_err(|_| {
-            let type_name = answer.get_type().name().map(|n| n.to_string()).unwrap_or_default();
+            let type_name = type_name(&answer);
             PyTypeError::new_err(format!(
                 "the atmosphere function must return a dict with temperature_k and pressure_pa, got a {type_name}"
             ))

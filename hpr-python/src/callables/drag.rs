@@ -4,7 +4,7 @@ use hpr_api::{Drag, DragContext, HprError, Result};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 
-use super::{refuse_serde, Failure};
+use super::{kept_callable, refuse_serde, type_name, Failure};
 use crate::errors::hpr_error;
 
 /// A user's drag function. It answers the whole rocket's zero-lift drag coefficient on the
@@ -19,18 +19,17 @@ pub struct PyDrag {
 impl PyDrag {
     /// Wraps `function`, which must be callable; its exceptions go to `failure`.
     pub fn new(function: &Bound<'_, PyAny>, failure: Failure) -> PyResult<Self> {
-        if !function.is_callable() {
-            let type_name = function.get_type().name()?.to_string();
-            return Err(hpr_error(format!("drag must be a function drag(mach, thrusting) -> C_D0, got a {type_name}")));
-        }
-        Ok(Self { function: function.clone().unbind(), failure })
+        Ok(Self {
+            function: kept_callable(function, "drag must be a function drag(mach, thrusting) -> C_D0")?,
+            failure,
+        })
     }
 
     /// Calls the function with the GIL held, checking its answer.
     fn call(&self, py: Python<'_>, context: &DragContext) -> PyResult<f64> {
         let answer = self.function.bind(py).call1((context.mach, context.thrusting))?;
         let cd0: f64 = answer.extract().map_err(|_| {
-            let type_name = answer.get_type().name().map(|n| n.to_string()).unwrap_or_default();
+            let type_name = type_name(&answer);
             PyTypeError::new_err(format!("the drag function must return a number, C_D0, got a {type_name}"))
         })?;
         if !cd0.is_finite() || cd0 < 0.0 {

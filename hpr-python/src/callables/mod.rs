@@ -19,6 +19,24 @@ pub use drag::PyDrag;
 pub use failure::Failure;
 pub use wind::PyWind;
 
+use pyo3::prelude::*;
+
+use crate::errors::hpr_error;
+
+/// `function`, kept to be called as the flight flies, or an `HprError` saying what it must be
+/// (`expected`) and what it is when it can't be called.
+fn kept_callable(function: &Bound<'_, PyAny>, expected: &str) -> PyResult<Py<PyAny>> {
+    if !function.is_callable() {
+        return Err(hpr_error(format!("{expected}, got a {}", type_name(function))));
+    }
+    Ok(function.clone().unbind())
+}
+
+/// The name of `value`'s Python type, for a message.
+fn type_name(value: &Bound<'_, PyAny>) -> String {
+    value.get_type().name().map(|n| n.to_string()).unwrap_or_default()
+}
+
 /// What a saved flight or design says in place of a Python function: typetag needs every model
 /// to serialize, and a Python function has no form in a file.
 const NOT_SAVED: &str =

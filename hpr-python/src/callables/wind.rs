@@ -4,7 +4,7 @@ use hpr_api::{HprError, Result, Vector3, Wind, WindContext};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 
-use super::{refuse_serde, Failure};
+use super::{kept_callable, refuse_serde, type_name, Failure};
 use crate::errors::hpr_error;
 
 /// A user's wind function, asked at a height above sea level, m. It answers the air's velocity,
@@ -19,20 +19,17 @@ pub struct PyWind {
 impl PyWind {
     /// Wraps `function`, which must be callable; its exceptions go to `failure`.
     pub fn new(function: &Bound<'_, PyAny>, failure: Failure) -> PyResult<Self> {
-        if !function.is_callable() {
-            let type_name = function.get_type().name()?.to_string();
-            return Err(hpr_error(format!(
-                "wind must be a function wind(height_m) -> (east_m_s, north_m_s), got a {type_name}"
-            )));
-        }
-        Ok(Self { function: function.clone().unbind(), failure })
+        Ok(Self {
+            function: kept_callable(function, "wind must be a function wind(height_m) -> (east_m_s, north_m_s)")?,
+            failure,
+        })
     }
 
     /// Calls the function with the GIL held, checking its answer.
     fn call(&self, py: Python<'_>, height_m: f64) -> PyResult<Vector3> {
         let answer = self.function.bind(py).call1((height_m,))?;
         let wrong_type = || {
-            let type_name = answer.get_type().name().map(|n| n.to_string()).unwrap_or_default();
+            let type_name = type_name(&answer);
             PyTypeError::new_err(format!(
                 "the wind function must return two numbers (east_m_s, north_m_s), got a {type_name}"
             ))

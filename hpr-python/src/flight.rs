@@ -338,16 +338,12 @@ impl PyFlight {
     /// ``columns``); a staged flight's every body's rows, the stack's top first, with a first
     /// column ``body`` naming whose row it is. Needs pandas.
     fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let bodies = self.inner.body_recordings();
         let mut columns = Vec::new();
-        if bodies[0].0.is_some() {
-            let names: Vec<&str> =
-                bodies.iter().flat_map(|(body, recording)| vec![body.unwrap_or_default(); recording.len()]).collect();
+        if let Some(names) = self.inner.recorded_row_bodies() {
             columns.push(("body".to_owned(), PyList::new(py, names)?.into_any()));
         }
         for (i, column) in COLUMNS.iter().enumerate() {
-            let values = bodies.iter().flat_map(|(_, recording)| recording.column_values(i)).collect();
-            columns.push((column.name.to_owned(), read_only_array(py, values)?.into_any()));
+            columns.push((column.name.to_owned(), read_only_array(py, self.inner.recorded_column(i))?.into_any()));
         }
         data_frame(py, columns)
     }

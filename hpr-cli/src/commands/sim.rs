@@ -142,18 +142,11 @@ pub fn recording_csv(flight: &Flight) -> String {
 /// The recording's columns, as the CSV names them (a staged flight's every body, as the CSV
 /// has them), for a Parquet file.
 fn recording_columns(flight: &Flight) -> Vec<(String, Values)> {
-    let bodies = flight.body_recordings();
-    let mut columns = Vec::new();
-    if bodies[0].0.is_some() {
-        let names =
-            bodies.iter().flat_map(|(body, recording)| vec![body.unwrap_or_default().to_owned(); recording.len()]);
-        columns.push(("body".to_owned(), Values::Texts(names.collect())));
-    }
-    columns.extend(COLUMNS.iter().enumerate().map(|(i, c)| {
-        let values = bodies.iter().flat_map(|(_, recording)| recording.column_values(i)).collect();
-        (c.name.to_owned(), Values::Numbers(values))
-    }));
-    columns
+    let bodies = flight.recorded_row_bodies().map(|names| names.into_iter().map(str::to_owned).collect());
+    let body = bodies.map(|names| ("body".to_owned(), Values::Texts(names)));
+    let numbers =
+        COLUMNS.iter().enumerate().map(|(i, c)| (c.name.to_owned(), Values::Numbers(flight.recorded_column(i))));
+    body.into_iter().chain(numbers).collect()
 }
 
 fn export(flight: &Flight, path: &Path) -> Result<()> {

@@ -290,6 +290,20 @@ impl Flight {
         }
     }
 
+    /// Each recorded row's body name, in [`Self::body_recordings`]' order; `None` for a flight of
+    /// one body, whose rows name none.
+    pub fn recorded_row_bodies(&self) -> Option<Vec<&str>> {
+        let bodies = self.body_recordings();
+        bodies[0].0.is_some().then(|| {
+            bodies.iter().flat_map(|(body, recording)| vec![body.unwrap_or_default(); recording.len()]).collect()
+        })
+    }
+
+    /// Column `index` of every recorded row, in [`Self::body_recordings`]' order.
+    pub fn recorded_column(&self, index: usize) -> Vec<f64> {
+        self.body_recordings().iter().flat_map(|(_, recording)| recording.column_values(index)).collect()
+    }
+
     /// Highest height of the centre of mass above the pad, m.
     pub fn apogee_m(&self) -> f64 {
         self.summary.apogee_m

@@ -26,7 +26,7 @@ fn the_first_rockets_margin_is_the_pages() {
 #[test]
 fn the_margin_moves_as_the_python_page_says() {
     let margin = |packed_bay, capped_shoulder| {
-        page_rocket(Variant { packed_bay, capped_shoulder }).static_margin_cal(0.0, 0.3).unwrap()
+        page_rocket(BuilderChanges { packed_bay, capped_shoulder }).static_margin_cal(0.0, 0.3).unwrap()
     };
     let first = margin(false, false);
     let packed = margin(true, false);

@@ -72,12 +72,12 @@ fn the_builder_chapter_includes_the_example_and_its_output() {
 /// The numbers the Builder chapter quotes of the page's first rocket and the two changes.
 #[test]
 fn the_builder_chapter_quotes_the_margins_the_code_computes() {
-    use rocket_support::{first_rocket, page_rocket, Variant};
+    use rocket_support::{first_rocket, page_rocket, BuilderChanges};
     let text = chapter("the-builder.md");
     let first = first_rocket().static_margin_cal(0.0, 0.3).unwrap();
     assert!(text.contains(&format!("has a margin of {first:.2}\ncalibres here")), "{first:.2}");
-    let packed = page_rocket(Variant { packed_bay: true, capped_shoulder: false });
-    let example = page_rocket(Variant { packed_bay: true, capped_shoulder: true });
+    let packed = page_rocket(BuilderChanges { packed_bay: true, capped_shoulder: false });
+    let example = page_rocket(BuilderChanges { packed_bay: true, capped_shoulder: true });
     let grams = 1000.0 * (example.structure_mass().mass_kg - packed.structure_mass().mass_kg);
     assert!(text.contains(&format!("The capped shoulder adds {grams:.0} g")), "{grams:.0} g");
 }

@@ -291,7 +291,7 @@ fn a_motor_named_only_by_its_catalogue_name_is_looked_up_by_the_resolver() {
     );
     let resolve = |name: &str| -> hpr_api::Result<std::sync::Arc<dyn hpr_api::Motor>> {
         assert_eq!(name, "H54");
-        Ok(std::sync::Arc::new(rocket_support::h54()))
+        Ok(std::sync::Arc::new(hpr_formats::catalog::find_motor(name)?))
     };
     let read = Rocket::from_json_resolving(&text, &resolve).unwrap();
     assert!(read == rocket);

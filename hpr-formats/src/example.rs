@@ -43,10 +43,39 @@ pub const HEADING_DEG: f64 = 270.0;
 /// The H54's ejection delay, s.
 pub const DELAY_S: f64 = 10.0;
 
+/// The changes the book's builder chapter makes to the example rocket, each on or off.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct BuilderChanges {
+    /// The recovery bay packed 15 cm long ([`PACKED_BAY_M`]) instead of a point mass.
+    pub packed_bay: bool,
+    /// The nose given a capped shoulder [`SHOULDER_LENGTH_M`] long, its wall the nose's.
+    pub capped_shoulder: bool,
+}
+
+/// The packed recovery bay's length in the builder chapter, m.
+pub const PACKED_BAY_M: f64 = 0.15;
+/// The nose shoulder's length in the builder chapter, m.
+pub const SHOULDER_LENGTH_M: f64 = 0.05;
+
 /// The example rocket.
 pub fn rocket() -> Result<Rocket> {
+    rocket_with(BuilderChanges::default())
+}
+
+/// The builder chapter's example: the example rocket with both of its changes.
+pub fn builders_rocket() -> Result<Rocket> {
+    rocket_with(BuilderChanges { packed_bay: true, capped_shoulder: true })
+}
+
+/// The example rocket with the builder chapter's `changes`.
+pub fn rocket_with(changes: BuilderChanges) -> Result<Rocket> {
     let mut rocket = Rocket::new("My 54 mm rocket", 0.0563)?;
-    rocket.add_nose(NoseShape::Ogive, 0.22, "abs", NoseOptions { wall_m: Some(0.0015), ..Default::default() })?;
+    let mut nose = NoseOptions { wall_m: Some(0.0015), ..Default::default() };
+    if changes.capped_shoulder {
+        nose.shoulder_length_m = Some(SHOULDER_LENGTH_M);
+        nose.capped_shoulder = true;
+    }
+    rocket.add_nose(NoseShape::Ogive, 0.22, "abs", nose)?;
     rocket.add_tube(0.9, 0.00115, "kraft_phenolic", TubeOptions::default())?;
     add_motor_mount(&mut rocket)?;
     rocket.add_fins(
@@ -62,6 +91,7 @@ pub fn rocket() -> Result<Rocket> {
             position: Position::Top,
             offset_m: 0.07,
             name: Some("recovery bay".into()),
+            packed_length_m: changes.packed_bay.then_some(PACKED_BAY_M),
             ..Default::default()
         },
     )?;

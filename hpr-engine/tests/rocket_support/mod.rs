@@ -1,5 +1,6 @@
-//! Rockets the tests build: the book's Python chapter's first rocket and the builder's example, flying the
-//! Cesaroni H54 whose thrust curve is copied here so the tests need no catalogue.
+//! Rockets the tests fly: the book's Python chapter's first rocket and the builder's example (the
+//! bundled example of `hpr_formats::example`), and the Cesaroni H54's thrust curve copied here for
+//! the tests that build their own rockets without the catalogue.
 
 #![allow(dead_code)]
 
@@ -8,10 +9,8 @@ pub mod calisto;
 use std::sync::Arc;
 
 use hpr_engine::motor::Motor;
-use hpr_engine::rocket::{
-    CrossSection, FinOptions, MassOptions, MotorTubeOptions, NoseOptions, NoseShape, ParachuteOptions, Position,
-    Rocket, TubeOptions,
-};
+use hpr_engine::rocket::Rocket;
+pub use hpr_formats::example::BuilderChanges;
 use hpr_models::motor::{ThrustCurveMotor, ThrustCurveSpec};
 
 /// Cesaroni 168-H54-WH_LB-10A (Pro29 3G White Long Burn): 29 mm × 187 mm, 96.6 g of propellant,
@@ -60,74 +59,18 @@ pub fn h54_motor() -> Motor {
     Motor::new(Arc::new(h54()), Some(10.0)).unwrap().with_catalog_name("H54")
 }
 
-/// How the page's rocket's recovery bay and nose differ between the page's first rocket and the
-/// builder's example.
-#[derive(Debug, Clone, Copy)]
-pub struct Variant {
-    /// Pack the 200 g bay into a 15 cm cylinder.
-    pub packed_bay: bool,
-    /// Give the nose a capped shoulder.
-    pub capped_shoulder: bool,
-}
-
-/// The builder's example's shoulder: 5 cm long, its wall the nose's, capped.
-pub const SHOULDER_LENGTH_M: f64 = 0.05;
-
-/// The page's 54 mm rocket, built exactly as "A first flight" builds it, with the variant's
-/// changes.
-pub fn page_rocket(variant: Variant) -> Rocket {
-    let mut rocket = Rocket::new("My 54 mm rocket", 0.0563).unwrap();
-    let mut nose = NoseOptions { wall_m: Some(0.0015), ..Default::default() };
-    if variant.capped_shoulder {
-        nose.shoulder_length_m = Some(SHOULDER_LENGTH_M);
-        nose.capped_shoulder = true;
-    }
-    rocket.add_nose(NoseShape::Ogive, 0.22, "abs", nose).unwrap();
-    rocket.add_tube(0.9, 0.00115, "kraft_phenolic", TubeOptions::default()).unwrap();
-    rocket
-        .add_motor_tube(
-            0.2,
-            0.029,
-            0.001,
-            "kraft_phenolic",
-            MotorTubeOptions { overhang_m: 0.005, ..Default::default() },
-        )
-        .unwrap();
-    rocket
-        .add_fins(
-            3,
-            FinOptions {
-                cross_section: CrossSection::Rounded,
-                ..FinOptions::trapezoidal(0.1, 0.04, 0.045, 0.05, 0.003175, "birch_plywood")
-            },
-        )
-        .unwrap();
-    let mut bay = MassOptions {
-        position: Position::Top,
-        offset_m: 0.07,
-        name: Some("recovery bay".into()),
-        ..Default::default()
-    };
-    if variant.packed_bay {
-        bay.packed_length_m = Some(0.15);
-    }
-    rocket.add_mass(0.2, bay).unwrap();
-    rocket.set_motor(h54_motor()).unwrap();
-    rocket
-        .add_parachute(
-            "parachute",
-            ParachuteOptions { diameter_m: Some(0.9), trigger: "motor_delay".into(), ..Default::default() },
-        )
-        .unwrap();
-    rocket
+/// The page's 54 mm rocket, the bundled example as "A first flight" builds it, with the builder
+/// chapter's `changes`.
+pub fn page_rocket(changes: BuilderChanges) -> Rocket {
+    hpr_formats::example::rocket_with(changes).unwrap()
 }
 
 /// The page's first rocket.
 pub fn first_rocket() -> Rocket {
-    page_rocket(Variant { packed_bay: false, capped_shoulder: false })
+    page_rocket(BuilderChanges::default())
 }
 
 /// The builder's example.
 pub fn builders_example() -> Rocket {
-    page_rocket(Variant { packed_bay: true, capped_shoulder: true })
+    hpr_formats::example::builders_rocket().unwrap()
 }

@@ -10,25 +10,8 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use hpr_engine::flight::{FlightOptions, RailExit};
-use hpr_engine::monte_carlo::{Dispersion, MonteCarlo, MonteCarloOptions};
+use hpr_engine::monte_carlo::{MonteCarlo, MonteCarloOptions};
 use hpr_formats::example;
-
-fn every_input() -> Dispersion {
-    Dispersion {
-        mass_sd_fraction: 0.02,
-        cg_sd_m: 0.01,
-        drag_sd_fraction: 0.05,
-        impulse_sd_fraction: 0.03,
-        burn_time_sd_fraction: 0.03,
-        delay_sd_s: 0.5,
-        wind_sd_fraction: 0.25,
-        wind_from_sd_deg: 15.0,
-        inclination_sd_deg: 1.0,
-        heading_sd_deg: 5.0,
-        deployment_lag_sd_s: 0.2,
-        ignition_delay_sd_s: 0.3,
-    }
-}
 
 fn runs(c: &mut Criterion) {
     hpr_models::link();
@@ -36,8 +19,12 @@ fn runs(c: &mut Criterion) {
     group.sample_size(10).measurement_time(Duration::from_secs(20));
 
     let first = (example::rocket().expect("the example builds"), example::environment().expect("its site"));
-    let options =
-        MonteCarloOptions { runs: 1000, seed: 1, dispersion: every_input(), flight: example::flight_options() };
+    let options = MonteCarloOptions {
+        runs: 1000,
+        seed: 1,
+        dispersion: example::every_input_dispersion(),
+        flight: example::flight_options(),
+    };
     group.bench_function("first_rocket", |b| {
         b.iter(|| MonteCarlo::run(&first.0, &first.1, example::RAIL_LENGTH_M, &options).expect("the run flies"))
     });

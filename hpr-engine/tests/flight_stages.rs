@@ -158,22 +158,9 @@ fn a_staged_design_reads_back_from_its_json_to_the_same_flight() {
 
 #[test]
 fn a_monte_carlo_of_a_staged_rocket_flies_every_input_scattered() {
-    use hpr_engine::monte_carlo::{Dispersion, MonteCarlo, MonteCarloOptions};
+    use hpr_engine::monte_carlo::{MonteCarlo, MonteCarloOptions};
     hpr_models::link();
-    let dispersion = Dispersion {
-        mass_sd_fraction: 0.02,
-        cg_sd_m: 0.01,
-        drag_sd_fraction: 0.05,
-        impulse_sd_fraction: 0.03,
-        burn_time_sd_fraction: 0.03,
-        delay_sd_s: 0.5,
-        wind_sd_fraction: 0.25,
-        wind_from_sd_deg: 15.0,
-        inclination_sd_deg: 1.0,
-        heading_sd_deg: 5.0,
-        deployment_lag_sd_s: 0.2,
-        ignition_delay_sd_s: 0.3,
-    };
+    let dispersion = example::every_input_dispersion();
     let options = MonteCarloOptions { runs: 6, seed: 14, dispersion, flight: example::flight_options() };
     let rocket = example::two_stage_rocket().unwrap();
     let run = MonteCarlo::run(&rocket, &example::environment().unwrap(), example::RAIL_LENGTH_M, &options).unwrap();

@@ -8,23 +8,6 @@ fn options(runs: usize, seed: u64, dispersion: Dispersion) -> MonteCarloOptions 
     MonteCarloOptions { runs, seed, dispersion, flight: example::flight_options() }
 }
 
-fn every_input_scattered() -> Dispersion {
-    Dispersion {
-        mass_sd_fraction: 0.02,
-        cg_sd_m: 0.01,
-        drag_sd_fraction: 0.05,
-        impulse_sd_fraction: 0.03,
-        burn_time_sd_fraction: 0.03,
-        delay_sd_s: 0.5,
-        wind_sd_fraction: 0.25,
-        wind_from_sd_deg: 15.0,
-        inclination_sd_deg: 1.0,
-        heading_sd_deg: 5.0,
-        deployment_lag_sd_s: 0.2,
-        ignition_delay_sd_s: 0.3,
-    }
-}
-
 fn run_on_threads(threads: usize, options: &MonteCarloOptions) -> MonteCarlo {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool");
     let (rocket, site) = (example::rocket().expect("the example"), example::environment().expect("its site"));
@@ -33,7 +16,7 @@ fn run_on_threads(threads: usize, options: &MonteCarloOptions) -> MonteCarlo {
 
 #[test]
 fn a_run_is_the_same_bit_for_bit_on_one_thread_and_on_two() {
-    let options = options(12, 2026, every_input_scattered());
+    let options = options(12, 2026, example::every_input_dispersion());
     let one = run_on_threads(1, &options);
     let two = run_on_threads(2, &options);
     assert_eq!(one.to_csv(), two.to_csv());
@@ -42,7 +25,7 @@ fn a_run_is_the_same_bit_for_bit_on_one_thread_and_on_two() {
 
 #[test]
 fn slices_join_into_the_whole_run() {
-    let options = options(9, 7, every_input_scattered());
+    let options = options(9, 7, example::every_input_dispersion());
     let (rocket, site) = (example::rocket().unwrap(), example::environment().unwrap());
     let whole = MonteCarlo::run(&rocket, &site, example::RAIL_LENGTH_M, &options).unwrap();
     let slices = [0..4, 4..5, 5..9]
@@ -107,8 +90,8 @@ fn an_ignition_delay_scatters_alone_after_the_other_draws() {
     let at = columns.iter().position(|c| c == "motor_1_ignition_delay_s").unwrap();
     assert_eq!(at, columns.len() - 1, "{columns:?}");
     let (draws, sd) = (4000, 0.3);
-    let scattered = options(draws, 11, Dispersion { ignition_delay_sd_s: sd, ..every_input_scattered() });
-    let without = options(draws, 11, Dispersion { ignition_delay_sd_s: 0.0, ..every_input_scattered() });
+    let scattered = options(draws, 11, Dispersion { ignition_delay_sd_s: sd, ..example::every_input_dispersion() });
+    let without = options(draws, 11, Dispersion { ignition_delay_sd_s: 0.0, ..example::every_input_dispersion() });
     let mut delays = Vec::with_capacity(draws);
     for i in 0..draws {
         let (with, plain) =
@@ -269,7 +252,7 @@ fn the_summary_alone_is_the_whole_flights_summary_bit_for_bit() {
 #[test]
 fn slices_carried_as_text_join_bit_for_bit_failed_flights_and_all() {
     // A mass deviation this wide draws masses below zero: failed flights, NaN in their columns.
-    let dispersion = Dispersion { mass_sd_fraction: 1.5, ..every_input_scattered() };
+    let dispersion = Dispersion { mass_sd_fraction: 1.5, ..example::every_input_dispersion() };
     let options = options(10, 11, dispersion);
     let (rocket, site) = (example::rocket().unwrap(), example::environment().unwrap());
     let whole = MonteCarlo::run(&rocket, &site, example::RAIL_LENGTH_M, &options).unwrap();
@@ -294,7 +277,7 @@ fn slices_carried_as_text_join_bit_for_bit_failed_flights_and_all() {
 
 #[test]
 fn a_streamed_run_writes_the_held_runs_bytes_and_keeps_the_same_summaries() {
-    let options = options(11, 3, Dispersion { mass_sd_fraction: 0.8, ..every_input_scattered() });
+    let options = options(11, 3, Dispersion { mass_sd_fraction: 0.8, ..example::every_input_dispersion() });
     let (rocket, site) = (example::rocket().unwrap(), example::environment().unwrap());
     let held = MonteCarlo::run(&rocket, &site, example::RAIL_LENGTH_M, &options).unwrap();
     assert!(held.failed() > 0);

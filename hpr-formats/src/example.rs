@@ -18,6 +18,7 @@ use std::sync::Arc;
 use hpr_api::Result;
 use hpr_engine::environment::Environment;
 use hpr_engine::flight::{Flight, FlightOptions};
+use hpr_engine::monte_carlo::Dispersion;
 use hpr_engine::motor::Motor;
 use hpr_engine::rocket::{
     CrossSection, FinOptions, MassOptions, MotorTubeOptions, NoseOptions, NoseShape, ParachuteOptions, Position,
@@ -132,6 +133,25 @@ pub fn flight_options() -> FlightOptions {
 /// The example flown.
 pub fn fly() -> Result<Flight> {
     Flight::new(&rocket()?, &environment()?, RAIL_LENGTH_M, flight_options())
+}
+
+/// Every input a Monte Carlo run draws, each scattered by a typical amount: the run the tests and
+/// benches make of the example.
+pub fn every_input_dispersion() -> Dispersion {
+    Dispersion {
+        mass_sd_fraction: 0.02,
+        cg_sd_m: 0.01,
+        drag_sd_fraction: 0.05,
+        impulse_sd_fraction: 0.03,
+        burn_time_sd_fraction: 0.03,
+        delay_sd_s: 0.5,
+        wind_sd_fraction: 0.25,
+        wind_from_sd_deg: 15.0,
+        inclination_sd_deg: 1.0,
+        heading_sd_deg: 5.0,
+        deployment_lag_sd_s: 0.2,
+        ignition_delay_sd_s: 0.3,
+    }
 }
 
 /// The booster of [`two_stage_rocket`]: a 0.5 m tube of the same diameter with its own fins

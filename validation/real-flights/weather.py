@@ -4,9 +4,14 @@
   wind at each pressure level), at the file's hour nearest the launch, bilinearly interpolated to
   the site's latitude and longitude; heights are geometric, from geopotential over g0 with the
   1976 standard's Earth radius.
-* ``pad_from_log``: the flight log's first row's pressure and temperature at the pad, carried up
-  with the standard atmosphere's lapse rate (-6.5 K/km) hydrostatically, no wind: for the sites
-  whose reanalysis file is not in the data.
+* ``column_from_log``: for the sites whose reanalysis file is not in the data, the day's air as
+  the flight itself sounded it: the pad's pressure from the log's first row, and the air column's
+  temperature from the log's pressure against its satellite heights by the hypsometric equation
+  (Wallace & Hobbs, *Atmospheric Science*, 2nd ed., 2006, eq. 3.29): between the pad and the
+  highest point the satellite height gained is ``R T / g ln(p_pad / p_top)`` for a column of mean
+  (virtual) temperature T, so T is read off the two instruments, and carried with the standard
+  atmosphere's lapse rate (-6.5 K/km); no wind. The log's own temperature column is its board's,
+  warmed in the sun on the pad (32-34 C on both Spaceport logs), not the air's.
 
 Writes ``weather/<rocket>.json``. Run with a Python that has netCDF4 (RocketPy's venv has it):
 ``python weather.py``. Reads RocketPy's data from ``../shared/data/rocketpy/data`` (or
@@ -91,23 +96,55 @@ def era5_levels(spec, file):
     return source, levels
 
 
-def pad_levels(spec, pad):
-    log = spec["log"]
-    with open(data_dir() / log["file"], newline="") as f:
+def columns(file, wanted):
+    """The numeric rows of the columns ``wanted`` (header, occurrence) of a CSV log."""
+    with open(data_dir() / file, newline="") as f:
         rows = list(csv.reader(f))
     header = [h.strip().lstrip("#") for h in rows[0]]
-    first = [c.strip() for c in rows[1]]
-    pressure = float(first[header.index(pad["pressure_column"])]) * {"hPa": 100.0, "Pa": 1.0}[pad["pressure_unit"]]
-    temperature = float(first[header.index(pad["temperature_column"])]) + 273.15
+    index = [[k for k, h in enumerate(header) if h == name][occurrence - 1] for name, occurrence in wanted]
+    out = []
+    for row in rows[1:]:
+        try:
+            out.append([float(row[k]) for k in index])
+        except (ValueError, IndexError):
+            continue
+    return out
+
+
+def normal_gravity(latitude_deg, height_m):
+    """Somigliana's normal gravity on the WGS 84 ellipsoid with the free-air height term."""
+    s2 = math.sin(math.radians(latitude_deg)) ** 2
+    return 9.7803253359 * (1 + 0.00193185265241 * s2) / math.sqrt(1 - 0.00669437999013 * s2) - 3.086e-6 * height_m
+
+
+def column_levels(spec, column):
+    log = spec["log"]
+    unit = {"hPa": 100.0, "Pa": 1.0}[column["pressure_unit"]]
+    pressures = [row[0] * unit for row in columns(log["file"], [(column["pressure_column"], 1)])]
+    # The lowest pressure of a running median of five: a single glitched row (Juno III's RRC3
+    # ends on one) is not the top.
+    smooth = [sorted(pressures[k - 2 : k + 3])[2] for k in range(2, len(pressures) - 2)]
+    p_pad, p_top = pressures[0], min(smooth)
+    sat = log["satellite"]
+    scale = {"m": 1.0, "ft": 0.3048}[sat["altitude_unit"]]
+    heights = [row[0] * scale for row in columns(sat["file"], [(sat["altitude_column"], sat["occurrence"])])]
+    gained = max(heights) - heights[0]
     elevation = spec["launch"]["elevation_m"]
+    g = normal_gravity(spec["launch"]["latitude_deg"], elevation + gained / 2)
+    mean_temperature = g * gained / (R_DRY * math.log(p_pad / p_top))
+    # The pad's temperature whose column, falling at the standard lapse rate, holds the same
+    # pressure ratio over the same height: p_top/p_pad = (1 + L dz / T_pad)^(-g/(R L)).
+    temperature = -LAPSE_K_M * gained / (1.0 - (p_top / p_pad) ** (-R_DRY * LAPSE_K_M / g))
     levels = []
     for dz in range(0, 10001, 500):
         t = temperature + LAPSE_K_M * dz
-        p = pressure * (t / temperature) ** (-G0 / (R_DRY * LAPSE_K_M))
+        p = p_pad * (t / temperature) ** (-g / (R_DRY * LAPSE_K_M))
         levels.append({"height_m": elevation + dz, "pressure_pa": p, "temperature_k": t, "wind_east_m_s": 0.0, "wind_north_m_s": 0.0})
     source = (
-        f"the pad's {pressure:.0f} Pa and {temperature:.2f} K from the first row of RocketPy data/{log['file']}, "
-        "the standard lapse rate above, no wind"
+        f"the flight's own sounding: the pad's {p_pad:.0f} Pa from the first row of RocketPy data/{log['file']}, "
+        f"the column's mean temperature {mean_temperature:.1f} K from its lowest pressure {p_top:.0f} Pa against "
+        f"the {gained:.0f} m its satellite height gained (hypsometric equation), {temperature:.2f} K at the pad "
+        "with the standard lapse rate, no wind"
     )
     return source, levels
 
@@ -122,7 +159,7 @@ def main() -> int:
         if "era5" in weather:
             source, levels = era5_levels(spec, weather["era5"])
         else:
-            source, levels = pad_levels(spec, weather["pad_from_log"])
+            source, levels = column_levels(spec, weather["column_from_log"])
         out = HERE / "weather" / f"{spec['file']}.json"
         out.write_text(json.dumps({"source": source, "levels": levels}, indent=1) + "\n")
         print(f"{spec['name']}: {source}; {len(levels)} levels")

@@ -7,6 +7,7 @@
 //! by `rocketpy/real_flights.py`. The thrust curves, drag curves and logs are read from
 //! RocketPy's data folder ([`spec::rocketpy_data_dir`]); without it nothing here runs.
 
+pub mod altimeter;
 pub mod evidence;
 pub mod log;
 pub mod motor;
@@ -95,6 +96,11 @@ pub struct SuiteFlight {
     pub ascent: Vec<[f64; 2]>,
     /// Apogee: the centre of mass's highest height above its start, m.
     pub apogee_gain_m: f64,
+    /// That gain as a barometric altimeter riding along reads it in the flight's air
+    /// ([`altimeter::altimeter_gain_m`]), m.
+    pub altimeter_gain_m: f64,
+    /// The centre of mass's start above sea level, m.
+    pub start_asl_m: f64,
 }
 
 /// How a suite flight is flown.
@@ -152,7 +158,9 @@ pub fn fly(spec: &RocketSpec, rocket: &Rocket, drag: DragChoice, setup: Setup) -
     let ascent = hpr_formats::flight_log::ascent(&flight)?;
     let start = flight.column("height_above_ground_m")?.first().copied().unwrap_or(0.0);
     let apogee_gain_m = flight.apogee_m() - start;
-    Ok(SuiteFlight { flight, ascent, apogee_gain_m })
+    let start_asl_m = spec.launch.elevation_m + start;
+    let altimeter_gain_m = altimeter::altimeter_gain_m(&environment, start_asl_m, apogee_gain_m)?;
+    Ok(SuiteFlight { flight, ascent, apogee_gain_m, altimeter_gain_m, start_asl_m })
 }
 
 /// RocketPy's recorded flights (`rocketpy/reference/real-flights.json`).

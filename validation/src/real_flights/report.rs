@@ -30,6 +30,19 @@ pub struct RocketRow {
     pub name: String,
     /// Measured apogee, m.
     pub measured_m: f64,
+    /// True when the measured apogee is a barometric altimeter's: hpr's is then judged as
+    /// such an altimeter would read it ([`super::altimeter`]).
+    pub barometric: bool,
+    /// The instrument that measured it.
+    pub instrument: String,
+    /// hpr's apogees as a barometric altimeter would read them, m: own drag, team's drag.
+    pub own_altimeter_m: f64,
+    /// With the team's curve.
+    pub team_altimeter_m: f64,
+    /// RocketPy's, read in the same air.
+    pub rocketpy_altimeter_m: Option<f64>,
+    /// Each of [`VARIANTS`]'s own-drag apogee as the altimeter reads it, m.
+    pub variant_altimeter_m: Vec<f64>,
     /// hpr's apogee with its own drag, and with the team's, m.
     pub own_m: f64,
     /// With the team's curve.
@@ -87,6 +100,35 @@ pub struct RocketRow {
 }
 
 impl RocketRow {
+    /// `geometric` or `altimeter`, whichever is of the kind the measured apogee is.
+    pub fn like_measured(&self, geometric: f64, altimeter: f64) -> f64 {
+        if self.barometric {
+            altimeter
+        } else {
+            geometric
+        }
+    }
+
+    /// hpr's own-drag apogee as the measured one was measured, m.
+    pub fn own_judged_m(&self) -> f64 {
+        self.like_measured(self.own_m, self.own_altimeter_m)
+    }
+
+    /// hpr's team's-drag apogee as the measured one was measured, m.
+    pub fn team_judged_m(&self) -> f64 {
+        self.like_measured(self.team_m, self.team_altimeter_m)
+    }
+
+    /// RocketPy's apogee as the measured one was measured, m.
+    pub fn rocketpy_judged_m(&self) -> Option<f64> {
+        Some(self.like_measured(self.rocketpy_m?, self.rocketpy_altimeter_m?))
+    }
+
+    /// Each variant's own-drag apogee as the measured one was measured, m.
+    pub fn variant_judged_m(&self, k: usize) -> f64 {
+        self.like_measured(self.variant_apogees_m[k], self.variant_altimeter_m[k])
+    }
+
     /// The log's top speed the boost is judged by, m/s, and hpr's own-drag one to set against
     /// it: the accelerometer's where the log has one (along the axis against hpr's top airspeed,
     /// vertical against its top vertical speed), else the vertical speed from the altitude.
@@ -242,17 +284,28 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         Ok(flight.column("velocity_up_m_s")?.into_iter().fold(f64::NEG_INFINITY, f64::max))
     };
     let own_top_vertical_speed_m_s = top_up(&own.flight)?;
-    let (mut variant_apogees_m, mut variant_top_speeds_m_s) = (Vec::new(), Vec::new());
+    let (mut variant_apogees_m, mut variant_top_speeds_m_s, mut variant_altimeter_m) =
+        (Vec::new(), Vec::new(), Vec::new());
     for (_, variant) in VARIANTS {
         let flown = fly(spec, &build_variant(spec, variant)?, DragChoice::Own, Setup::Hpr)?;
         variant_apogees_m.push(flown.apogee_gain_m);
+        variant_altimeter_m.push(flown.altimeter_gain_m);
         variant_top_speeds_m_s.push((flown.flight.max_speed_m_s(), top_up(&flown.flight)?));
     }
+    let rocketpy_altimeter_m = rp("apogee_agl_m")
+        .map(|gain| super::altimeter::altimeter_gain_m(&environment, same.start_asl_m, gain))
+        .transpose()?;
     let mut margin_rocket = notebook.clone();
     margin_rocket.set_body_lift(false);
     Ok(RocketRow {
         name: spec.name.clone(),
         measured_m: spec.measured.apogee_agl_m,
+        barometric: spec.measured.barometric()?,
+        instrument: spec.measured.instrument.clone(),
+        own_altimeter_m: own.altimeter_gain_m,
+        team_altimeter_m: team.altimeter_gain_m,
+        rocketpy_altimeter_m,
+        variant_altimeter_m,
         own_m: own.apogee_gain_m,
         team_m: team.apogee_gain_m,
         rocketpy_m: rp("apogee_agl_m"),
@@ -303,9 +356,10 @@ fn opt(value: Option<f64>, digits: usize) -> String {
     value.map_or("—".into(), |v| format!("{v:.digits$}"))
 }
 
-/// The mean absolute apogee error with hpr's own drag over the suite, %, and the largest.
+/// The mean absolute apogee error with hpr's own drag over the suite, %, and the largest: each
+/// apogee as the measured one was measured ([`RocketRow::own_judged_m`]).
 pub fn own_drag_error(rows: &[RocketRow]) -> (f64, f64) {
-    let errors: Vec<f64> = rows.iter().map(|r| error_pct(r.own_m, r.measured_m)).collect();
+    let errors: Vec<f64> = rows.iter().map(|r| error_pct(r.own_judged_m(), r.measured_m)).collect();
     (mean_abs(errors.iter().copied()).0, errors.iter().fold(0.0, |m: f64, e| m.max(e.abs())))
 }
 
@@ -317,37 +371,40 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
         out,
         "Written by `cargo run -p hpr-validation --bin real-flights` from `validation/real-flights/flights.json` (the eight rockets of RocketPy's real-flight notebooks, with their sources and assumptions: `validation/real-flights/README.md`) and RocketPy 1.13's flights of the same inputs (`validation/rocketpy/reference/real-flights.json`, recorded by `validation/rocketpy/real_flights.py`); `validation/tests/real_flights_shared_data.rs` holds it to the code. The thrust curves, the teams' drag curves and the logs are RocketPy's data files (MIT licence).\n"
     );
-    let _ = writeln!(out, "Every flight here flies the day's air (`validation/real-flights/weather/`: the ERA5 reanalysis of the launch hour where the data has it, else the pad's pressure and temperature from the log with the standard lapse rate; Valetudo, with neither, the standard atmosphere). Apogees are the centre of mass's geometric height gained from the pad; the measured ones are barometric altimeters' (satellite heights beside them where a log has them: see below).\n");
+    let _ = writeln!(out, "Every flight here flies the day's air (`validation/real-flights/weather/`: the ERA5 reanalysis of the launch hour where the data has it; at Spaceport America, whose files are not in the data, the flight's own sounding, the pad's pressure from the log and the air column's mean temperature from the log's pressure against its satellite heights; Valetudo, with neither, the standard atmosphere). hpr's apogee is the centre of mass's geometric height gained from the pad. Every measured apogee is a barometric altimeter's (the instrument of each: `validation/real-flights/README.md`), which turns pressure into height with the standard atmosphere's temperature and so reads low in warm air, so each of hpr's and RocketPy's apogees is set beside it as such an altimeter riding along would read it in the day's air: the U.S. Standard Atmosphere 1976's pressure altitude at the apogee's pressure less the pad's (`validation/src/real_flights/altimeter.rs`).\n");
     let _ = writeln!(out, "## Apogee against the measured one\n");
-    let _ = writeln!(out, "| rocket | measured (m) | hpr, own drag (m) | error | hpr, team's drag (m) | error | RocketPy, team's drag (m) | error |");
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "| rocket | measured (m) | hpr, own drag (m) | as the altimeter reads it (m) | error | hpr, team's drag, as read (m) | error | RocketPy, team's drag, as read (m) | error |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let _ = writeln!(
             out,
-            "| {} | {:.0} | {:.0} | {:+.1}% | {:.0} | {:+.1}% | {} | {} |",
+            "| {} | {:.0} | {:.0} | {:.0} | {:+.1}% | {:.0} | {:+.1}% | {} | {} |",
             r.name,
             r.measured_m,
             r.own_m,
-            error_pct(r.own_m, r.measured_m),
-            r.team_m,
-            error_pct(r.team_m, r.measured_m),
-            opt(r.rocketpy_m, 0),
-            r.rocketpy_m.map_or("—".into(), |v| format!("{:+.1}%", error_pct(v, r.measured_m))),
+            r.own_judged_m(),
+            error_pct(r.own_judged_m(), r.measured_m),
+            r.team_judged_m(),
+            error_pct(r.team_judged_m(), r.measured_m),
+            opt(r.rocketpy_judged_m(), 0),
+            r.rocketpy_judged_m().map_or("—".into(), |v| format!("{:+.1}%", error_pct(v, r.measured_m))),
         );
     }
     let (own_mae, own_max) = own_drag_error(rows);
-    let (team_mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.team_m, r.measured_m)));
-    let (rp_mae, rp_n) = mean_abs(rows.iter().filter_map(|r| r.rocketpy_m.map(|v| error_pct(v, r.measured_m))));
+    let (team_mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.team_judged_m(), r.measured_m)));
+    let (rp_mae, rp_n) =
+        mean_abs(rows.iter().filter_map(|r| r.rocketpy_judged_m().map(|v| error_pct(v, r.measured_m))));
     let _ = writeln!(
         out,
-        "| **mean absolute error** | | | **{own_mae:.1}%** | | **{team_mae:.1}%** | | **{}** |\n",
+        "| **mean absolute error** | | | | **{own_mae:.1}%** | | **{team_mae:.1}%** | | **{}** |\n",
         if rp_n > 0 { format!("{rp_mae:.1}%") } else { "—".into() }
     );
     let _ = writeln!(
         out,
-        "hpr's own drag: mean absolute error {own_mae:.1}% over {} rockets, the largest {own_max:.1}%.\n",
+        "hpr's own drag: mean absolute error {own_mae:.1}% over {} rockets, the largest {own_max:.1}% (each apogee as the measured one was measured).\n",
         rows.len()
     );
+    geometric_against_measured(&mut out, rows);
     barometric_and_satellite(&mut out, rows);
     boost_and_coast(&mut out, rows);
     variants(&mut out, rows);
@@ -436,6 +493,33 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
     out
 }
 
+/// The geometric apogees against the barometric measured ones, as the reports before the
+/// altimeter's reading compared them.
+fn geometric_against_measured(out: &mut String, rows: &[RocketRow]) {
+    let _ = writeln!(out, "Geometric apogees against the barometric measured ones, as this report compared them before it read hpr's apogee as an altimeter does, and what the altimeter's reading is of the geometric gain:\n");
+    let _ = writeln!(out, "| rocket | measured (m) | hpr, own drag, geometric (m) | error | hpr, team's drag, geometric (m) | error | RocketPy, geometric (m) | error | altimeter's reading over the geometric gain, own drag |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let _ = writeln!(
+            out,
+            "| {} | {:.0} | {:.0} | {:+.1}% | {:.0} | {:+.1}% | {} | {} | {:.3} |",
+            r.name,
+            r.measured_m,
+            r.own_m,
+            error_pct(r.own_m, r.measured_m),
+            r.team_m,
+            error_pct(r.team_m, r.measured_m),
+            opt(r.rocketpy_m, 0),
+            r.rocketpy_m.map_or("—".into(), |v| format!("{:+.1}%", error_pct(v, r.measured_m))),
+            r.own_altimeter_m / r.own_m,
+        );
+    }
+    let (own, _) = mean_abs(rows.iter().map(|r| error_pct(r.own_m, r.measured_m)));
+    let (team, _) = mean_abs(rows.iter().map(|r| error_pct(r.team_m, r.measured_m)));
+    let (rp, _) = mean_abs(rows.iter().filter_map(|r| r.rocketpy_m.map(|v| error_pct(v, r.measured_m))));
+    let _ = writeln!(out, "| **mean absolute error** | | | **{own:.1}%** | | **{team:.1}%** | | **{rp:.1}%** | |\n");
+}
+
 /// The satellite apogees beside the barometric ones, and hpr's against them.
 fn barometric_and_satellite(out: &mut String, rows: &[RocketRow]) {
     let _ = writeln!(out, "## Barometric and satellite heights\n");
@@ -484,7 +568,7 @@ fn boost_and_coast(out: &mut String, rows: &[RocketRow]) {
                 .map_or("—".into(), |(v, axial)| format!("{v:.0} ({})", if axial { "axial" } else { "vertical" })),
             if matches!(r.accelerometer_top_speed_m_s, Some((_, true))) { " (airspeed)" } else { " (vertical)" },
             error_pct(own, log),
-            error_pct(r.own_m, r.measured_m),
+            error_pct(r.own_judged_m(), r.measured_m),
         );
     }
     let _ = writeln!(out, "\n### The coast's drag, from the accelerometer\n");
@@ -565,7 +649,7 @@ fn coast_summary(out: &mut String, r: &RocketRow) {
 /// vertical speed against the log's.
 fn variants(out: &mut String, rows: &[RocketRow]) {
     let _ = writeln!(out, "## What the finish and the nozzle move\n");
-    let _ = writeln!(out, "hpr's own drag with each design assumption changed in turn: every surface smooth paint (20 µm, OpenRocket's \"smooth paint\") or hydraulically smooth in place of regular paint (60 µm), and the nozzle's pressure thrust (the thrust curve taken as measured at the standard sea-level pressure, gaining (p_test − p) A_exit in the air flown, the exit the notebook's nozzle radius; Bella Lui's, wider than its motor, is left out). Apogee errors against the measured apogees:\n");
+    let _ = writeln!(out, "hpr's own drag with each design assumption changed in turn: every surface smooth paint (20 µm, OpenRocket's \"smooth paint\") or hydraulically smooth in place of regular paint (60 µm), and the nozzle's pressure thrust (the thrust curve taken as measured at the standard sea-level pressure, gaining (p_test − p) A_exit in the air flown, the exit the notebook's nozzle radius; Bella Lui's, wider than its motor, is left out). Apogee errors against the measured apogees, each as the measured one was measured:\n");
     let mut header = "| rocket | as flown |".to_string();
     let mut rule = "|---|---|".to_string();
     for (name, _) in VARIANTS {
@@ -574,15 +658,15 @@ fn variants(out: &mut String, rows: &[RocketRow]) {
     }
     let _ = writeln!(out, "{header}\n{rule}");
     for r in rows {
-        let mut line = format!("| {} | {:+.1}% |", r.name, error_pct(r.own_m, r.measured_m));
-        for apogee in &r.variant_apogees_m {
-            line.push_str(&format!(" {:+.1}% |", error_pct(*apogee, r.measured_m)));
+        let mut line = format!("| {} | {:+.1}% |", r.name, error_pct(r.own_judged_m(), r.measured_m));
+        for k in 0..r.variant_apogees_m.len() {
+            line.push_str(&format!(" {:+.1}% |", error_pct(r.variant_judged_m(k), r.measured_m)));
         }
         let _ = writeln!(out, "{line}");
     }
     let mut line = format!("| **mean absolute error** | **{:.1}%** |", own_drag_error(rows).0);
     for k in 0..VARIANTS.len() {
-        let (mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.variant_apogees_m[k], r.measured_m)));
+        let (mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.variant_judged_m(k), r.measured_m)));
         line.push_str(&format!(" **{mae:.1}%** |"));
     }
     let _ = writeln!(out, "{line}\n");
@@ -656,7 +740,11 @@ pub fn readme(suite: &Suite) -> String {
             );
         }
         let _ = writeln!(out, "- The team's drag: {}.", r.drag.source);
-        let _ = writeln!(out, "- Measured apogee: {} m, {}.", r.measured.apogee_agl_m, r.measured.source);
+        let _ = writeln!(
+            out,
+            "- Measured apogee: {} m, {}; {}: {}.",
+            r.measured.apogee_agl_m, r.measured.source, r.measured.kind, r.measured.instrument
+        );
         match &r.log {
             Some(log) => {
                 let _ = writeln!(

@@ -136,6 +136,25 @@ pub struct MeasuredSpec {
     pub apogee_agl_m: f64,
     /// Where the number comes from.
     pub source: String,
+    /// `barometric` (an altimeter's pressure turned into height with the standard
+    /// atmosphere, compared with hpr's apogee as such an altimeter would read it) or
+    /// `geometric` (a satellite's or a surveyed height, compared with hpr's as it is).
+    pub kind: String,
+    /// The instrument that measured it, and why the suite takes it to be of that kind.
+    pub instrument: String,
+}
+
+impl MeasuredSpec {
+    /// True for an altimeter's reading ([`Self::kind`] `barometric`); an unknown kind is refused.
+    pub fn barometric(&self) -> Result<bool> {
+        match self.kind.as_str() {
+            "barometric" => Ok(true),
+            "geometric" => Ok(false),
+            other => Err(HprError::invalid(format!(
+                "a measured apogee's kind is `barometric` or `geometric`, got `{other}`"
+            ))),
+        }
+    }
 }
 
 /// A flight log: a CSV file with a time and an altitude column.

@@ -132,3 +132,21 @@ fn the_drag_builds_up_as_the_sheet_says() {
         assert!((b.total - (0.30520 + 0.13170 + fins)).abs() < 2.0 * tol, "total {}", b.total);
     }
 }
+
+#[test]
+fn hoerners_base_drag_is_chosen_on_the_rocket_and_kept_in_its_design() {
+    // The sheet's body friction is 0.2388 of its 0.30520 (the fins' 0.0664 apart): Hoerner's
+    // base 0.029/√0.2388 at Mach 0 is 0.4945 of OpenRocket's 0.12, at every Mach number.
+    let mut rocket = worked_example(CrossSection::Square, true);
+    let openrocket = rocket.drag_breakdown(0.3, false).unwrap();
+    rocket.set_base_drag(hpr_engine::aero::drag::BaseDrag::Hoerner).unwrap();
+    let hoerner = rocket.drag_breakdown(0.3, false).unwrap();
+    assert!((hoerner.base / openrocket.base - 0.4945).abs() < 1e-3, "{} of {}", hoerner.base, openrocket.base);
+    assert_eq!(hoerner.friction, openrocket.friction);
+    assert_eq!(hoerner.fin_pressure, openrocket.fin_pressure);
+    // The choice is in the design's JSON, and OpenRocket's (the default) is not written.
+    let json = serde_json::to_value(rocket.design()).unwrap();
+    assert_eq!(json["base_drag"], "hoerner");
+    let plain = serde_json::to_value(worked_example(CrossSection::Square, true).design()).unwrap();
+    assert!(plain.get("base_drag").is_none());
+}

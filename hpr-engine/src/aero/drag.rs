@@ -13,7 +13,7 @@
 
 use std::f64::consts::PI;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::nose_pressure::NosePressure;
 use crate::rocket::component::CrossSection;
@@ -96,6 +96,36 @@ pub struct ProtrusionDrag {
     pub cd_override: Option<f64>,
 }
 
+/// How the aft end's base drag is worked out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BaseDrag {
+    /// [`base_cd`] on the base's area whatever the body ahead of it (Niskanen eq. 3.94,
+    /// OpenRocket's): the default, so hpr's own drag is OpenRocket's.
+    #[default]
+    OpenRocket,
+    /// Hoerner's: the base pressure follows the boundary layer that reaches the base, thicker
+    /// behind a longer and rougher body, so the base drags less ([`hoerner_base_factor`]).
+    Hoerner,
+}
+
+/// Hoerner's base drag over Niskanen's at the same Mach number, at most 1.
+///
+/// Hoerner's subsonic base drag of a body of revolution on its frontal area is
+/// `0.029 (d_b/d)³ / √C_Df`, with `C_Df` the forebody's friction drag on that area (S. F.
+/// Hoerner, *Fluid-Dynamic Drag*, 1965, ch. 3, "base drag" of bodies of revolution): on the
+/// base's own area `0.029 (d_b/d) / √C_Df`. It is incompressible; its growth with Mach number
+/// is taken as [`base_cd`]'s over that formula's own incompressible 0.12, so the factor is the
+/// ratio of the two at Mach 0, kept at every Mach number. At most 1: a forebody's friction
+/// below 0.058 (a very short body) would give more than a base with no boundary layer, and
+/// there eq. 3.94 holds.
+pub fn hoerner_base_factor(base_over_body_diameter: f64, forebody_friction_cd: f64) -> f64 {
+    if forebody_friction_cd <= 0.0 {
+        return 1.0;
+    }
+    (0.029 * base_over_body_diameter / forebody_friction_cd.sqrt() / base_cd(0.0)).min(1.0)
+}
+
 /// Everything the build-up needs of a rocket, made once when the rocket changes.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct DragBuildUp {
@@ -118,6 +148,8 @@ pub struct DragBuildUp {
     pub motor_area_m2: f64,
     /// Lugs and buttons.
     pub protrusions: Vec<ProtrusionDrag>,
+    /// How the aft end's base drag is worked out.
+    pub base_model: BaseDrag,
 }
 
 /// C_D0 split by where it comes from, each on the reference area.
@@ -281,6 +313,20 @@ fn tube_cd(p: &ProtrusionDrag, mach: f64, bore_reynolds: f64) -> f64 {
 }
 
 impl DragBuildUp {
+    /// The aft end's base drag over [`base_cd`]'s, given the body parts' friction on the
+    /// reference area: 1, or [`hoerner_base_factor`] on the largest section's area.
+    fn base_factor(&self, bodies_friction: f64) -> f64 {
+        let frontal_m2 = PI * self.max_radius_m.powi(2);
+        match self.base_model {
+            BaseDrag::OpenRocket => 1.0,
+            BaseDrag::Hoerner if frontal_m2 > 0.0 => hoerner_base_factor(
+                (self.base_area_m2 / frontal_m2).sqrt(),
+                bodies_friction * self.reference_area_m2 / frontal_m2,
+            ),
+            BaseDrag::Hoerner => 1.0,
+        }
+    }
+
     /// C_D0 and its parts at `mach` for the Reynolds number `reynolds` (on [`Self::length_m`]);
     /// `thrusting` takes the motors' area off the base.
     pub fn breakdown(&self, mach: f64, reynolds: f64, thrusting: bool) -> DragBreakdown {
@@ -348,6 +394,8 @@ impl DragBuildUp {
                 }
             };
         }
+        // The forebody's friction for Hoerner's base: the body parts' alone, without the fins.
+        let bodies_friction = out.friction;
         for fin in &self.fins {
             if let Some(cd) = fin.cd_override {
                 out.overridden += cd;
@@ -371,7 +419,7 @@ impl DragBuildUp {
             }
         }
         let base_area = if thrusting { (self.base_area_m2 - self.motor_area_m2).max(0.0) } else { self.base_area_m2 };
-        out.base += c_base * base_area / a_ref;
+        out.base += self.base_factor(bodies_friction) * c_base * base_area / a_ref;
         for p in &self.protrusions {
             if let Some(cd) = p.cd_override {
                 out.overridden += cd;
@@ -429,6 +477,7 @@ mod tests {
             base_area_m2: A_REF,
             motor_area_m2: 0.0,
             protrusions: vec![],
+            base_model: BaseDrag::OpenRocket,
         }
     }
 
@@ -522,6 +571,37 @@ mod tests {
         let turbulent = tube_cd(&lug, 0.2, 1e5) - ring;
         let f = turbulent / (0.035 / 0.005 * PI * 0.0025f64.powi(2));
         assert!((f - 0.0405).abs() < 0.001, "{f}");
+    }
+
+    #[test]
+    fn hoerners_base_follows_the_forebodys_friction() {
+        // The worked example's body friction is 0.2388 on its frontal area (the reference
+        // area; 0.3052 less the fins' 0.0664): 0.029 / √0.2388 = 0.0593, 0.4945 of Niskanen's 0.12.
+        let mut rocket = worked_example(CrossSection::Square);
+        let reynolds: f64 = 102.088 * 1.5 / 1.46072e-5;
+        let niskanen = rocket.breakdown(0.3, reynolds, false);
+        rocket.base_model = BaseDrag::Hoerner;
+        let hoerner = rocket.breakdown(0.3, reynolds, false);
+        let fins_friction = worked_example(CrossSection::Square).fins[0];
+        let body_cf = niskanen.friction
+            - skin_friction(reynolds, 0.3, fins_friction.roughness_m, 1.5)
+                * (1.0 + 2.0 * fins_friction.thickness_over_chord)
+                * fins_friction.wetted_area_m2
+                / A_REF;
+        let factor = 0.029 / body_cf.sqrt() / 0.12;
+        assert!((body_cf - 0.2388).abs() < 5e-4, "body friction {body_cf}");
+        assert!((factor - 0.4945).abs() < 5e-4, "{factor}");
+        assert!((hoerner.base - factor * niskanen.base).abs() < 1e-12);
+        // Nothing else moves.
+        assert!(((hoerner.total - hoerner.base) - (niskanen.total - niskanen.base)).abs() < 1e-12);
+        assert_eq!(hoerner.friction, niskanen.friction);
+        // A rougher, longer forebody leaves a thicker boundary layer at the base: less base drag.
+        assert!(hoerner_base_factor(1.0, 0.4) < hoerner_base_factor(1.0, 0.2));
+        // A smaller base drags less on its own area; a body with next to no friction is capped
+        // at Niskanen's.
+        assert!(hoerner_base_factor(0.6, 0.25) < hoerner_base_factor(1.0, 0.25));
+        assert_eq!(hoerner_base_factor(1.0, 0.01), 1.0);
+        assert_eq!(hoerner_base_factor(1.0, 0.0), 1.0);
     }
 
     #[test]

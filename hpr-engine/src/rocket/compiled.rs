@@ -295,6 +295,7 @@ fn drag_build_up(
         reference_area_m2,
         length_m: layout.length_m,
         max_radius_m: layout.max_radius_m,
+        base_model: design.base_drag,
         ..Default::default()
     };
     // A body part that overrides its subcomponents' drag takes theirs too.

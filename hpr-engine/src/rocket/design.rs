@@ -66,6 +66,9 @@ pub struct Design {
     /// RocketPy does not).
     #[serde(default = "yes")]
     pub body_lift: bool,
+    /// How the aft end's base drag is worked out (OpenRocket's unless chosen).
+    #[serde(default, skip_serializing_if = "is_openrocket_base")]
+    pub base_drag: crate::aero::drag::BaseDrag,
     /// The motor configuration a design file's rocket was read in, if it named one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub configuration: Option<String>,
@@ -81,6 +84,10 @@ fn yes() -> bool {
     true
 }
 
+fn is_openrocket_base(model: &crate::aero::drag::BaseDrag) -> bool {
+    *model == crate::aero::drag::BaseDrag::OpenRocket
+}
+
 impl PartialEq for Design {
     fn eq(&self, other: &Self) -> bool {
         // Parachutes hold models without PartialEq: compare their JSON.
@@ -91,6 +98,7 @@ impl PartialEq for Design {
             && self.motors == other.motors
             && self.overrides == other.overrides
             && self.body_lift == other.body_lift
+            && self.base_drag == other.base_drag
             && self.configuration == other.configuration
             && self.notes == other.notes
             && self.stages == other.stages

@@ -91,6 +91,7 @@ impl Rocket {
             parachutes: Vec::new(),
             overrides: RocketOverrides::default(),
             body_lift: true,
+            base_drag: crate::aero::drag::BaseDrag::OpenRocket,
             configuration: None,
             notes: Vec::new(),
             stages: Vec::new(),
@@ -204,6 +205,15 @@ impl Rocket {
     /// Whether body lift is added at angle of attack (default true, as OpenRocket).
     pub fn set_body_lift(&mut self, body_lift: bool) {
         Arc::make_mut(&mut self.design).body_lift = body_lift;
+    }
+
+    /// How the aft end's base drag is worked out (default OpenRocket's, Niskanen eq. 3.94).
+    pub fn set_base_drag(&mut self, model: crate::aero::drag::BaseDrag) -> Result<()> {
+        // The drag build-up is compiled with the rocket: compile it again.
+        self.update(|design| {
+            design.base_drag = model;
+            Ok(())
+        })
     }
 
     /// Puts `motor` in the motor mount that is component `mount`; `nozzle_m` places its nozzle

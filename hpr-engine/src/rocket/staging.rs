@@ -526,6 +526,7 @@ impl Rocket {
             parachutes,
             overrides: RocketOverrides::default(),
             body_lift: design.body_lift,
+            base_drag: design.base_drag,
             configuration: design.configuration.clone(),
             notes: Vec::new(),
             stages: body_stages,

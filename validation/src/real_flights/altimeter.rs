@@ -45,6 +45,33 @@ pub fn altimeter_gain_m(environment: &Environment, start_asl_m: f64, gain_m: f64
     Ok(pressure_altitude_m(pressure(start_asl_m + gain_m)?)? - pressure_altitude_m(pressure(start_asl_m)?)?)
 }
 
+/// The standard atmosphere's pressure at the pressure altitude `height_m`, Pa: the inverse of
+/// [`pressure_altitude_m`].
+pub fn standard_pressure_pa(height_m: f64) -> f64 {
+    P0_PA * (1.0 - LAPSE_K_M * height_m / T0_K).powf(1.0 / EXPONENT)
+}
+
+/// The geometric gain from `start_asl_m` at which a barometric altimeter reads `reading_m` in
+/// `environment`'s air, m: [`altimeter_gain_m`] solved for the gain by bisection (the air's
+/// pressure falls with height, so the reading grows with the gain).
+pub fn geometric_gain_m(environment: &Environment, start_asl_m: f64, reading_m: f64) -> Result<f64> {
+    let pressure = |height_m: f64| -> Result<f64> {
+        Ok(environment.atmosphere().air(&AtmosphereContext { height_m })?.pressure_pa)
+    };
+    let target_pa = standard_pressure_pa(pressure_altitude_m(pressure(start_asl_m)?)? + reading_m);
+    // Air 50% warmer or colder than standard moves a reading by less than half of itself.
+    let (mut low, mut high) = (-1.5 * reading_m.abs() - 100.0, 1.5 * reading_m.abs() + 100.0);
+    for _ in 0..60 {
+        let middle = 0.5 * (low + high);
+        if pressure(start_asl_m + middle)? > target_pa {
+            low = middle;
+        } else {
+            high = middle;
+        }
+    }
+    Ok(0.5 * (low + high))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -100,6 +127,18 @@ mod tests {
         // 20 K above a column whose standard mean is about 277 K: about 20/297 low.
         let read = altimeter_gain_m(&warm_air(), 160.0, 3000.0).unwrap();
         assert!((read / 3000.0 - 277.0 / 297.0).abs() < 0.005, "{read}");
+    }
+
+    #[test]
+    fn a_reading_turns_back_into_the_gain_it_was_read_from() {
+        hpr_models::link();
+        assert!((standard_pressure_pa(1000.0) - 89_874.6).abs() < 5.0);
+        let warm = warm_air();
+        for gain in [-20.0, 0.0, 450.0, 3300.0] {
+            let read = altimeter_gain_m(&warm, 160.0, gain).unwrap();
+            let back = geometric_gain_m(&warm, 160.0, read).unwrap();
+            assert!((back - gain).abs() < 1e-6, "{gain} read {read} back {back}");
+        }
     }
 
     #[test]

@@ -16,6 +16,7 @@ use super::log::read as read_log;
 use super::rocket::{build, build_variant, Variant};
 use super::spec::{RocketSpec, Suite};
 use super::{fly, rocketpy_reference, team_drag, DragChoice, Setup};
+use hpr_engine::aero::drag::BaseDrag;
 use hpr_engine::rocket::REGULAR_PAINT_ROUGHNESS_M;
 
 /// The same-inputs bound on the apogee, as a fraction of RocketPy's.
@@ -76,6 +77,9 @@ pub struct RocketRow {
     /// The factor on hpr's own drag that best matches the log, its uncertainty, and the
     /// altitude RMS there, m.
     pub fitted_drag_scale: Option<[f64; 3]>,
+    /// The same fitted to the log's altitude read back as geometric heights in the day's air
+    /// ([`super::altimeter::geometric_gain_m`]): like with like, as the log is barometric.
+    pub fitted_drag_scale_geometric: Option<[f64; 3]>,
     /// hpr's C_D0 breakdown against the team's curve, coasting, at Mach 0.3 and at top Mach.
     pub drag_rows: Vec<DragRow>,
     /// The log's barometric apogee and its satellite one, m, when the log has them.
@@ -198,18 +202,23 @@ pub fn hoerner_base_cd(base_to_body_diameter: f64, forebody_friction_cd: f64) ->
 
 /// Other designs of a suite rocket, to measure what each assumption moves: the finish and the
 /// nozzle's pressure thrust ([`Variant`]).
-pub const VARIANTS: [(&str, Variant); 4] = [
-    ("smooth paint (20 µm)", Variant { roughness_m: 20e-6, nozzle_exit: false, fins: true, notebook_motor: false }),
-    ("hydraulically smooth", Variant { roughness_m: 0.0, nozzle_exit: false, fins: true, notebook_motor: false }),
-    (
-        "nozzle's pressure thrust",
-        Variant { roughness_m: REGULAR_PAINT_ROUGHNESS_M, nozzle_exit: true, fins: true, notebook_motor: false },
-    ),
-    (
-        "smooth paint and the nozzle's thrust",
-        Variant { roughness_m: 20e-6, nozzle_exit: true, fins: true, notebook_motor: false },
-    ),
+pub const VARIANTS: [(&str, Variant); 6] = [
+    ("smooth paint (20 µm)", Variant { roughness_m: 20e-6, ..SUITE }),
+    ("hydraulically smooth", Variant { roughness_m: 0.0, ..SUITE }),
+    ("nozzle's pressure thrust", Variant { nozzle_exit: true, ..SUITE }),
+    ("smooth paint and the nozzle's thrust", Variant { roughness_m: 20e-6, nozzle_exit: true, ..SUITE }),
+    ("Hoerner's base", Variant { base_drag: BaseDrag::Hoerner, ..SUITE }),
+    ("Hoerner's base and smooth paint", Variant { base_drag: BaseDrag::Hoerner, roughness_m: 20e-6, ..SUITE }),
 ];
+
+/// The suite's design ([`Variant::default`]), for [`VARIANTS`] to change one thing of.
+const SUITE: Variant = Variant {
+    roughness_m: REGULAR_PAINT_ROUGHNESS_M,
+    nozzle_exit: false,
+    fins: true,
+    notebook_motor: false,
+    base_drag: BaseDrag::OpenRocket,
+};
 
 /// hpr's C_D0 and its terms at one Mach number, against the team's curve.
 #[derive(Debug, Clone, Copy)]
@@ -241,13 +250,26 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
     let log = spec.log.as_ref().map(read_log).transpose()?;
     let own_log = log.as_ref().map(|l| compare_ascent(l, &own.ascent)).transpose()?;
     let team_log = log.as_ref().map(|l| compare_ascent(l, &team.ascent)).transpose()?;
-    // The drag scale on hpr's own drag that best matches the log.
-    let fit = match &log {
+    // The drag scale on hpr's own drag that best matches the log, as it is and read back as
+    // geometric heights (a barometric log's readings turned into the heights gained).
+    let (fit, fit_geometric) = match &log {
         Some(l) => {
             let (environment, options) = super::flight_inputs(spec, DragChoice::Own, Setup::Hpr)?;
-            Some(fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, l)?)
+            let fit = fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, l)?;
+            let geometric = if spec.measured.barometric()? {
+                let samples = l
+                    .samples
+                    .iter()
+                    .map(|&[t, h]| Ok([t, super::altimeter::geometric_gain_m(&environment, own.start_asl_m, h)?]))
+                    .collect::<Result<Vec<_>>>()?;
+                let read_back = hpr_formats::flight_log::FlightLog { samples, glitches: l.glitches };
+                Some(fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, &read_back)?)
+            } else {
+                None
+            };
+            (Some(fit), geometric)
         }
-        None => None,
+        None => (None, None),
     };
     let table = team_drag(spec)?;
     let mut drag_rows = Vec::new();
@@ -322,6 +344,7 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         team_rms_m: team_log.map(|c| c.altitude_rms_m),
         own_max_mach: own.flight.max_mach(),
         fitted_drag_scale: fit.map(|f| [f.scale, f.scale_sd, f.comparison.altitude_rms_m]),
+        fitted_drag_scale_geometric: fit_geometric.map(|f| [f.scale, f.scale_sd, f.comparison.altitude_rms_m]),
         drag_rows,
         log_apogee_m: log.as_ref().map(|l| l.apogee()[1]),
         satellite_apogee_m: spec.log.as_ref().map(satellite_apogee_gain_m).transpose()?.flatten(),
@@ -409,13 +432,13 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
     boost_and_coast(&mut out, rows);
     variants(&mut out, rows);
     let _ = writeln!(out, "## Against the logs\n");
-    let _ = writeln!(out, "Times from ignition; the log's ignition is put where the log and the flight each first pass 10 m. The RMS is of hpr's altitude less the log's over the log's ascent. The fitted scale is `hpr_formats::flight_log::fit_drag`'s (`hpr compare DESIGN LOG --fit`): the factor on hpr's own C_D0 that makes the flight's altitude nearest the log's, with its uncertainty from the RMS's curvature (a lower bound: a log's errors are correlated in time).\n");
-    let _ = writeln!(out, "| rocket | time to apogee, log (s) | hpr own (s) | hpr team (s) | top speed, hpr own (m/s) | hpr team (m/s) | RocketPy (m/s) | altitude RMS, own (m) | team (m) | own drag scale fitted to the log | RMS there (m) |");
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "Times from ignition; the log's ignition is put where the log and the flight each first pass 10 m. The RMS is of hpr's altitude less the log's over the log's ascent. The fitted scale is `hpr_formats::flight_log::fit_drag`'s (`hpr compare DESIGN LOG --fit`): the factor on hpr's own C_D0 that makes the flight's altitude nearest the log's, with its uncertainty from the RMS's curvature (a lower bound: a log's errors are correlated in time); fitted to the log as it is (barometric readings against hpr's geometric heights, as `hpr compare` does), and to the log read back as geometric heights in the day's air (each reading turned into the height gained at which the air's pressure is the one the altimeter read): like with like.\n");
+    let _ = writeln!(out, "| rocket | time to apogee, log (s) | hpr own (s) | hpr team (s) | top speed, hpr own (m/s) | hpr team (m/s) | RocketPy (m/s) | altitude RMS, own (m) | team (m) | own drag scale fitted to the log | RMS there (m) | fitted to the log read as geometric heights | RMS there (m) |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let _ = writeln!(
             out,
-            "| {} | {} | {:.1} | {:.1} | {:.0} | {:.0} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {:.1} | {:.1} | {:.0} | {:.0} | {} | {} | {} | {} | {} | {} | {} |",
             r.name,
             opt(r.log_apogee_time_s, 1),
             r.own_apogee_time_s,
@@ -427,12 +450,14 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
             opt(r.team_rms_m, 0),
             r.fitted_drag_scale.map_or("—".into(), |[k, sd, _]| format!("{k:.3} ± {sd:.3}")),
             opt(r.fitted_drag_scale.map(|f| f[2]), 0),
+            r.fitted_drag_scale_geometric.map_or("—".into(), |[k, sd, _]| format!("{k:.3} ± {sd:.3}")),
+            opt(r.fitted_drag_scale_geometric.map(|f| f[2]), 0),
         );
     }
     let (own_rms, n) = mean_abs(rows.iter().filter_map(|r| r.own_rms_m));
     let (team_rms, _) = mean_abs(rows.iter().filter_map(|r| r.team_rms_m));
     let (time_err, _) = mean_abs(rows.iter().filter_map(|r| r.log_apogee_time_s.map(|t| r.own_apogee_time_s - t)));
-    let _ = writeln!(out, "| **mean over the {n} logs** | | mean abs. difference {time_err:.1} s | | | | | **{own_rms:.0}** | **{team_rms:.0}** | | |\n");
+    let _ = writeln!(out, "| **mean over the {n} logs** | | mean abs. difference {time_err:.1} s | | | | | **{own_rms:.0}** | **{team_rms:.0}** | | | | |\n");
     let _ = writeln!(out, "## Same inputs as RocketPy\n");
     let _ = writeln!(out, "hpr flying RocketPy's inputs and conventions: the team's curve, the same mass and motor, no body lift, RocketPy's gravity and rotational equations (RocketPy-Team/RocketPy#1186), the rail left at the forward button. Bounds: apogee within {:.1}%, static margin within {:.2} calibres.\n", 100.0 * SAME_INPUTS_APOGEE_BOUND, SAME_INPUTS_MARGIN_BOUND_CAL);
     let _ = writeln!(out, "| rocket | RocketPy apogee (m) | hpr (m) | difference | RocketPy margin (cal) | hpr (cal) | difference | within bounds |");
@@ -648,8 +673,8 @@ fn coast_summary(out: &mut String, r: &RocketRow) {
 /// What each of [`VARIANTS`] moves: the own-drag apogee errors and their mean, and the top
 /// vertical speed against the log's.
 fn variants(out: &mut String, rows: &[RocketRow]) {
-    let _ = writeln!(out, "## What the finish and the nozzle move\n");
-    let _ = writeln!(out, "hpr's own drag with each design assumption changed in turn: every surface smooth paint (20 µm, OpenRocket's \"smooth paint\") or hydraulically smooth in place of regular paint (60 µm), and the nozzle's pressure thrust (the thrust curve taken as measured at the standard sea-level pressure, gaining (p_test − p) A_exit in the air flown, the exit the notebook's nozzle radius; Bella Lui's, wider than its motor, is left out). Apogee errors against the measured apogees, each as the measured one was measured:\n");
+    let _ = writeln!(out, "## What the finish, the nozzle and the base drag move\n");
+    let _ = writeln!(out, "hpr's own drag with each design assumption changed in turn: every surface smooth paint (20 µm, OpenRocket's \"smooth paint\") or hydraulically smooth in place of regular paint (60 µm), and the nozzle's pressure thrust (the thrust curve taken as measured at the standard sea-level pressure, gaining (p_test − p) A_exit in the air flown, the exit the notebook's nozzle radius; Bella Lui's, wider than its motor, is left out); and the base drag as Hoerner's (`BaseDrag::Hoerner`: the base pressure following the boundary layer the body's friction leaves at the base, 0.029 (d_base/d)³/√C_Df on the frontal area, grown with Mach number as OpenRocket's 0.12 + 0.13 M² grows) in place of OpenRocket's, which hpr flies by default. Apogee errors against the measured apogees, each as the measured one was measured:\n");
     let mut header = "| rocket | as flown |".to_string();
     let mut rule = "|---|---|".to_string();
     for (name, _) in VARIANTS {
@@ -670,7 +695,7 @@ fn variants(out: &mut String, rows: &[RocketRow]) {
         line.push_str(&format!(" **{mae:.1}%** |"));
     }
     let _ = writeln!(out, "{line}\n");
-    let nozzle = VARIANTS.iter().position(|(_, v)| v.nozzle_exit && v.roughness_m == REGULAR_PAINT_ROUGHNESS_M);
+    let nozzle = VARIANTS.iter().position(|(_, v)| *v == Variant { nozzle_exit: true, ..SUITE });
     let Some(k) = nozzle else { return };
     let _ = writeln!(
         out,

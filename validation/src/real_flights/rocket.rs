@@ -49,12 +49,20 @@ pub struct Variant {
     pub fins: bool,
     /// The notebook's motor, where the suite flies another ([`super::spec::FlownMotorSpec`]).
     pub notebook_motor: bool,
+    /// The base drag's model (the suite flies hpr's default, OpenRocket's).
+    pub base_drag: hpr_engine::aero::drag::BaseDrag,
 }
 
 impl Default for Variant {
     /// The suite's design: regular paint, the thrust curve as measured, the fins on.
     fn default() -> Self {
-        Self { roughness_m: REGULAR_PAINT_ROUGHNESS_M, nozzle_exit: false, fins: true, notebook_motor: false }
+        Self {
+            roughness_m: REGULAR_PAINT_ROUGHNESS_M,
+            nozzle_exit: false,
+            fins: true,
+            notebook_motor: false,
+            base_drag: hpr_engine::aero::drag::BaseDrag::OpenRocket,
+        }
     }
 }
 
@@ -193,5 +201,6 @@ pub fn build_variant(spec: &RocketSpec, variant: Variant) -> Result<Rocket> {
         inertia_transverse_kg_m2: Some(s.inertia_transverse_kg_m2),
     })?;
     rocket.add_motor(mount, motor, Some(nozzle_m))?;
+    rocket.set_base_drag(variant.base_drag)?;
     Ok(rocket)
 }

@@ -371,6 +371,7 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
             parachutes: Vec::new(),
             overrides: RocketOverrides::default(),
             body_lift: true,
+            base_drag: hpr_engine::aero::drag::BaseDrag::OpenRocket,
             configuration: label.clone(),
             notes: Vec::new(),
             stages: Vec::new(),

@@ -68,7 +68,7 @@ pub fn team_drag(spec: &RocketSpec) -> Result<DragTable> {
 }
 
 /// The day's air of `real-flights/weather/<rocket>.json` (written by `real-flights/weather.py`
-/// from the day's ERA5 file or the log's pad readings), when there is one.
+/// from the day's ERA5 file or the flight's own sounding), when there is one.
 pub fn weather(spec: &RocketSpec) -> Result<Option<ProfileAtmosphere>> {
     #[derive(serde::Deserialize)]
     struct WeatherFile {

@@ -92,6 +92,9 @@ pub struct RocketRow {
     pub own_top_vertical_speed_m_s: f64,
     /// The log's top vertical speed from its altitude (a local fit), m/s.
     pub log_altitude_top_speed_m_s: Option<f64>,
+    /// The same from the log read back as geometric heights in the day's air, where the log is
+    /// barometric: like with like against hpr's vertical speed.
+    pub geometric_altitude_top_speed_m_s: Option<f64>,
     /// The log's top speed from its accelerometer, m/s, and whether it is along the axis (else
     /// vertical).
     pub accelerometer_top_speed_m_s: Option<(f64, bool)>,
@@ -142,7 +145,10 @@ impl RocketRow {
 
     /// [`Self::boost_speeds_m_s`] against a flight of `top` (airspeed, vertical speed), m/s.
     pub fn boost_speeds_with(&self, top: (f64, f64)) -> Option<(f64, f64)> {
-        match (self.accelerometer_top_speed_m_s, self.log_altitude_top_speed_m_s) {
+        match (
+            self.accelerometer_top_speed_m_s,
+            self.geometric_altitude_top_speed_m_s.or(self.log_altitude_top_speed_m_s),
+        ) {
             (Some((v, true)), _) => Some((v, top.0)),
             (Some((v, false)), _) | (None, Some(v)) => Some((v, top.1)),
             (None, None) => None,
@@ -252,25 +258,24 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
     let team_log = log.as_ref().map(|l| compare_ascent(l, &team.ascent)).transpose()?;
     // The drag scale on hpr's own drag that best matches the log, as it is and read back as
     // geometric heights (a barometric log's readings turned into the heights gained).
-    let (fit, fit_geometric) = match &log {
-        Some(l) => {
-            let (environment, options) = super::flight_inputs(spec, DragChoice::Own, Setup::Hpr)?;
-            let fit = fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, l)?;
-            let geometric = if spec.measured.barometric()? {
-                let samples = l
-                    .samples
-                    .iter()
-                    .map(|&[t, h]| Ok([t, super::altimeter::geometric_gain_m(&environment, own.start_asl_m, h)?]))
-                    .collect::<Result<Vec<_>>>()?;
-                let read_back = hpr_formats::flight_log::FlightLog { samples, glitches: l.glitches };
-                Some(fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, &read_back)?)
-            } else {
-                None
-            };
-            (Some(fit), geometric)
+    let (environment, options) = super::flight_inputs(spec, DragChoice::Own, Setup::Hpr)?;
+    let read_back = match &log {
+        Some(l) if spec.measured.barometric()? => {
+            let samples = l
+                .samples
+                .iter()
+                .map(|&[t, h]| Ok([t, super::altimeter::geometric_gain_m(&environment, own.start_asl_m, h)?]))
+                .collect::<Result<Vec<_>>>()?;
+            Some(hpr_formats::flight_log::FlightLog { samples, glitches: l.glitches })
         }
-        None => (None, None),
+        _ => None,
     };
+    let fit =
+        log.as_ref().map(|l| fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, l)).transpose()?;
+    let fit_geometric = read_back
+        .as_ref()
+        .map(|l| fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, l))
+        .transpose()?;
     let table = team_drag(spec)?;
     let mut drag_rows = Vec::new();
     for (mach, thrusting) in [(0.3, false), (0.3, true), (own.flight.max_mach(), false)] {
@@ -351,6 +356,7 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         log_top_vertical_speed_m_s: spec.log.as_ref().map(top_vertical_speed_m_s).transpose()?.flatten(),
         own_top_vertical_speed_m_s,
         log_altitude_top_speed_m_s: log.as_ref().and_then(top_vertical_speed_from_altitude),
+        geometric_altitude_top_speed_m_s: read_back.as_ref().and_then(top_vertical_speed_from_altitude),
         accelerometer_top_speed_m_s: match spec.log.as_ref() {
             Some(l) => top_speed_from_accelerometer(l)?
                 .map(|v| (v, l.accelerometer.as_ref().is_some_and(|a| a.axis == "axial"))),
@@ -575,20 +581,21 @@ fn barometric_and_satellite(out: &mut String, rows: &[RocketRow]) {
 /// accelerometer.
 fn boost_and_coast(out: &mut String, rows: &[RocketRow]) {
     let _ = writeln!(out, "## Boost and coast\n");
-    let _ = writeln!(out, "The top speed comes at burnout: it says how well the motor and the mass are flown, before the coast says how well the drag is. A log's speed column, where it has one, is its instrument's (a barometer's derivative, or an accelerometer's integral corrected by the barometer); \"from the altitude\" is the largest slope of a least-squares parabola through each second of the log's altitude (a barometer's noise averaged out; a log at one sample a second has none); \"from the accelerometer\" is the log's accelerometer less its reading on the pad, integrated from the pad: along the rocket's axis (a speed along the path, set against hpr's top airspeed) or, for a flight computer's vertical acceleration, vertical. The difference is against the accelerometer's where there is one, else the altitude's:\n");
+    let _ = writeln!(out, "The top speed comes at burnout: it says how well the motor and the mass are flown, before the coast says how well the drag is. A log's speed column, where it has one, is its instrument's (a barometer's derivative, or an accelerometer's integral corrected by the barometer); \"from the altitude\" is the largest slope of a least-squares parabola through each second of the log's altitude (a barometer's noise averaged out; a log at one sample a second has none), of its barometric readings as they are and read back as geometric heights in the day's air (like with like); \"from the accelerometer\" is the log's accelerometer less its reading on the pad, integrated from the pad: along the rocket's axis (a speed along the path, set against hpr's top airspeed) or, for a flight computer's vertical acceleration, vertical. The difference is against the accelerometer's where there is one, else the altitude's read as geometric heights:\n");
     let _ = writeln!(
         out,
-        "| rocket | log's speed column (m/s) | from the altitude (m/s) | from the accelerometer (m/s) | hpr, own drag (m/s) | difference | apogee error, own drag |"
+        "| rocket | log's speed column (m/s) | from the altitude (m/s) | from the altitude read as geometric heights (m/s) | from the accelerometer (m/s) | hpr, own drag (m/s) | difference | apogee error, own drag |"
     );
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
     for r in rows {
         let Some((log, own)) = r.boost_speeds_m_s() else { continue };
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {} | {own:.0}{} | {:+.1}% | {:+.1}% |",
+            "| {} | {} | {} | {} | {} | {own:.0}{} | {:+.1}% | {:+.1}% |",
             r.name,
             opt(r.log_top_vertical_speed_m_s, 0),
             opt(r.log_altitude_top_speed_m_s, 0),
+            opt(r.geometric_altitude_top_speed_m_s, 0),
             r.accelerometer_top_speed_m_s
                 .map_or("—".into(), |(v, axial)| format!("{v:.0} ({})", if axial { "axial" } else { "vertical" })),
             if matches!(r.accelerometer_top_speed_m_s, Some((_, true))) { " (airspeed)" } else { " (vertical)" },

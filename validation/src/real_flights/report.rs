@@ -16,6 +16,7 @@ use super::log::read as read_log;
 use super::rocket::{build, build_variant, Variant};
 use super::spec::{RocketSpec, Suite};
 use super::{fly, rocketpy_reference, team_drag, DragChoice, Setup};
+use hpr_engine::aero::drag::BaseDrag;
 use hpr_engine::rocket::REGULAR_PAINT_ROUGHNESS_M;
 
 /// The same-inputs bound on the apogee, as a fraction of RocketPy's.
@@ -30,6 +31,19 @@ pub struct RocketRow {
     pub name: String,
     /// Measured apogee, m.
     pub measured_m: f64,
+    /// True when the measured apogee is a barometric altimeter's: hpr's is then judged as
+    /// such an altimeter would read it ([`super::altimeter`]).
+    pub barometric: bool,
+    /// The instrument that measured it.
+    pub instrument: String,
+    /// hpr's apogees as a barometric altimeter would read them, m: own drag, team's drag.
+    pub own_altimeter_m: f64,
+    /// With the team's curve.
+    pub team_altimeter_m: f64,
+    /// RocketPy's, read in the same air.
+    pub rocketpy_altimeter_m: Option<f64>,
+    /// Each of [`VARIANTS`]'s own-drag apogee as the altimeter reads it, m.
+    pub variant_altimeter_m: Vec<f64>,
     /// hpr's apogee with its own drag, and with the team's, m.
     pub own_m: f64,
     /// With the team's curve.
@@ -63,6 +77,9 @@ pub struct RocketRow {
     /// The factor on hpr's own drag that best matches the log, its uncertainty, and the
     /// altitude RMS there, m.
     pub fitted_drag_scale: Option<[f64; 3]>,
+    /// The same fitted to the log's altitude read back as geometric heights in the day's air
+    /// ([`super::altimeter::geometric_gain_m`]): like with like, as the log is barometric.
+    pub fitted_drag_scale_geometric: Option<[f64; 3]>,
     /// hpr's C_D0 breakdown against the team's curve, coasting, at Mach 0.3 and at top Mach.
     pub drag_rows: Vec<DragRow>,
     /// The log's barometric apogee and its satellite one, m, when the log has them.
@@ -75,6 +92,9 @@ pub struct RocketRow {
     pub own_top_vertical_speed_m_s: f64,
     /// The log's top vertical speed from its altitude (a local fit), m/s.
     pub log_altitude_top_speed_m_s: Option<f64>,
+    /// The same from the log read back as geometric heights in the day's air, where the log is
+    /// barometric: like with like against hpr's vertical speed.
+    pub geometric_altitude_top_speed_m_s: Option<f64>,
     /// The log's top speed from its accelerometer, m/s, and whether it is along the axis (else
     /// vertical).
     pub accelerometer_top_speed_m_s: Option<(f64, bool)>,
@@ -87,6 +107,35 @@ pub struct RocketRow {
 }
 
 impl RocketRow {
+    /// `geometric` or `altimeter`, whichever is of the kind the measured apogee is.
+    pub fn like_measured(&self, geometric: f64, altimeter: f64) -> f64 {
+        if self.barometric {
+            altimeter
+        } else {
+            geometric
+        }
+    }
+
+    /// hpr's own-drag apogee as the measured one was measured, m.
+    pub fn own_judged_m(&self) -> f64 {
+        self.like_measured(self.own_m, self.own_altimeter_m)
+    }
+
+    /// hpr's team's-drag apogee as the measured one was measured, m.
+    pub fn team_judged_m(&self) -> f64 {
+        self.like_measured(self.team_m, self.team_altimeter_m)
+    }
+
+    /// RocketPy's apogee as the measured one was measured, m.
+    pub fn rocketpy_judged_m(&self) -> Option<f64> {
+        Some(self.like_measured(self.rocketpy_m?, self.rocketpy_altimeter_m?))
+    }
+
+    /// Each variant's own-drag apogee as the measured one was measured, m.
+    pub fn variant_judged_m(&self, k: usize) -> f64 {
+        self.like_measured(self.variant_apogees_m[k], self.variant_altimeter_m[k])
+    }
+
     /// The log's top speed the boost is judged by, m/s, and hpr's own-drag one to set against
     /// it: the accelerometer's where the log has one (along the axis against hpr's top airspeed,
     /// vertical against its top vertical speed), else the vertical speed from the altitude.
@@ -96,7 +145,10 @@ impl RocketRow {
 
     /// [`Self::boost_speeds_m_s`] against a flight of `top` (airspeed, vertical speed), m/s.
     pub fn boost_speeds_with(&self, top: (f64, f64)) -> Option<(f64, f64)> {
-        match (self.accelerometer_top_speed_m_s, self.log_altitude_top_speed_m_s) {
+        match (
+            self.accelerometer_top_speed_m_s,
+            self.geometric_altitude_top_speed_m_s.or(self.log_altitude_top_speed_m_s),
+        ) {
             (Some((v, true)), _) => Some((v, top.0)),
             (Some((v, false)), _) | (None, Some(v)) => Some((v, top.1)),
             (None, None) => None,
@@ -156,18 +208,23 @@ pub fn hoerner_base_cd(base_to_body_diameter: f64, forebody_friction_cd: f64) ->
 
 /// Other designs of a suite rocket, to measure what each assumption moves: the finish and the
 /// nozzle's pressure thrust ([`Variant`]).
-pub const VARIANTS: [(&str, Variant); 4] = [
-    ("smooth paint (20 µm)", Variant { roughness_m: 20e-6, nozzle_exit: false, fins: true, notebook_motor: false }),
-    ("hydraulically smooth", Variant { roughness_m: 0.0, nozzle_exit: false, fins: true, notebook_motor: false }),
-    (
-        "nozzle's pressure thrust",
-        Variant { roughness_m: REGULAR_PAINT_ROUGHNESS_M, nozzle_exit: true, fins: true, notebook_motor: false },
-    ),
-    (
-        "smooth paint and the nozzle's thrust",
-        Variant { roughness_m: 20e-6, nozzle_exit: true, fins: true, notebook_motor: false },
-    ),
+pub const VARIANTS: [(&str, Variant); 6] = [
+    ("smooth paint (20 µm)", Variant { roughness_m: 20e-6, ..SUITE }),
+    ("hydraulically smooth", Variant { roughness_m: 0.0, ..SUITE }),
+    ("nozzle's pressure thrust", Variant { nozzle_exit: true, ..SUITE }),
+    ("smooth paint and the nozzle's thrust", Variant { roughness_m: 20e-6, nozzle_exit: true, ..SUITE }),
+    ("Hoerner's base", Variant { base_drag: BaseDrag::Hoerner, ..SUITE }),
+    ("Hoerner's base and smooth paint", Variant { base_drag: BaseDrag::Hoerner, roughness_m: 20e-6, ..SUITE }),
 ];
+
+/// The suite's design ([`Variant::default`]), for [`VARIANTS`] to change one thing of.
+const SUITE: Variant = Variant {
+    roughness_m: REGULAR_PAINT_ROUGHNESS_M,
+    nozzle_exit: false,
+    fins: true,
+    notebook_motor: false,
+    base_drag: BaseDrag::OpenRocket,
+};
 
 /// hpr's C_D0 and its terms at one Mach number, against the team's curve.
 #[derive(Debug, Clone, Copy)]
@@ -199,14 +256,26 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
     let log = spec.log.as_ref().map(read_log).transpose()?;
     let own_log = log.as_ref().map(|l| compare_ascent(l, &own.ascent)).transpose()?;
     let team_log = log.as_ref().map(|l| compare_ascent(l, &team.ascent)).transpose()?;
-    // The drag scale on hpr's own drag that best matches the log.
-    let fit = match &log {
-        Some(l) => {
-            let (environment, options) = super::flight_inputs(spec, DragChoice::Own, Setup::Hpr)?;
-            Some(fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, l)?)
+    // The drag scale on hpr's own drag that best matches the log, as it is and read back as
+    // geometric heights (a barometric log's readings turned into the heights gained).
+    let (environment, options) = super::flight_inputs(spec, DragChoice::Own, Setup::Hpr)?;
+    let read_back = match &log {
+        Some(l) if spec.measured.barometric()? => {
+            let samples = l
+                .samples
+                .iter()
+                .map(|&[t, h]| Ok([t, super::altimeter::geometric_gain_m(&environment, own.start_asl_m, h)?]))
+                .collect::<Result<Vec<_>>>()?;
+            Some(hpr_formats::flight_log::FlightLog { samples, glitches: l.glitches })
         }
-        None => None,
+        _ => None,
     };
+    let fit =
+        log.as_ref().map(|l| fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, l)).transpose()?;
+    let fit_geometric = read_back
+        .as_ref()
+        .map(|l| fit_drag(&rocket, &environment, spec.launch.rail_length_m, &options, l))
+        .transpose()?;
     let table = team_drag(spec)?;
     let mut drag_rows = Vec::new();
     for (mach, thrusting) in [(0.3, false), (0.3, true), (own.flight.max_mach(), false)] {
@@ -242,17 +311,28 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         Ok(flight.column("velocity_up_m_s")?.into_iter().fold(f64::NEG_INFINITY, f64::max))
     };
     let own_top_vertical_speed_m_s = top_up(&own.flight)?;
-    let (mut variant_apogees_m, mut variant_top_speeds_m_s) = (Vec::new(), Vec::new());
+    let (mut variant_apogees_m, mut variant_top_speeds_m_s, mut variant_altimeter_m) =
+        (Vec::new(), Vec::new(), Vec::new());
     for (_, variant) in VARIANTS {
         let flown = fly(spec, &build_variant(spec, variant)?, DragChoice::Own, Setup::Hpr)?;
         variant_apogees_m.push(flown.apogee_gain_m);
+        variant_altimeter_m.push(flown.altimeter_gain_m);
         variant_top_speeds_m_s.push((flown.flight.max_speed_m_s(), top_up(&flown.flight)?));
     }
+    let rocketpy_altimeter_m = rp("apogee_agl_m")
+        .map(|gain| super::altimeter::altimeter_gain_m(&environment, same.start_asl_m, gain))
+        .transpose()?;
     let mut margin_rocket = notebook.clone();
     margin_rocket.set_body_lift(false);
     Ok(RocketRow {
         name: spec.name.clone(),
         measured_m: spec.measured.apogee_agl_m,
+        barometric: spec.measured.barometric()?,
+        instrument: spec.measured.instrument.clone(),
+        own_altimeter_m: own.altimeter_gain_m,
+        team_altimeter_m: team.altimeter_gain_m,
+        rocketpy_altimeter_m,
+        variant_altimeter_m,
         own_m: own.apogee_gain_m,
         team_m: team.apogee_gain_m,
         rocketpy_m: rp("apogee_agl_m"),
@@ -269,12 +349,14 @@ pub fn rocket_row(spec: &RocketSpec, reference: Option<&Value>) -> Result<Rocket
         team_rms_m: team_log.map(|c| c.altitude_rms_m),
         own_max_mach: own.flight.max_mach(),
         fitted_drag_scale: fit.map(|f| [f.scale, f.scale_sd, f.comparison.altitude_rms_m]),
+        fitted_drag_scale_geometric: fit_geometric.map(|f| [f.scale, f.scale_sd, f.comparison.altitude_rms_m]),
         drag_rows,
         log_apogee_m: log.as_ref().map(|l| l.apogee()[1]),
         satellite_apogee_m: spec.log.as_ref().map(satellite_apogee_gain_m).transpose()?.flatten(),
         log_top_vertical_speed_m_s: spec.log.as_ref().map(top_vertical_speed_m_s).transpose()?.flatten(),
         own_top_vertical_speed_m_s,
         log_altitude_top_speed_m_s: log.as_ref().and_then(top_vertical_speed_from_altitude),
+        geometric_altitude_top_speed_m_s: read_back.as_ref().and_then(top_vertical_speed_from_altitude),
         accelerometer_top_speed_m_s: match spec.log.as_ref() {
             Some(l) => top_speed_from_accelerometer(l)?
                 .map(|v| (v, l.accelerometer.as_ref().is_some_and(|a| a.axis == "axial"))),
@@ -303,9 +385,10 @@ fn opt(value: Option<f64>, digits: usize) -> String {
     value.map_or("—".into(), |v| format!("{v:.digits$}"))
 }
 
-/// The mean absolute apogee error with hpr's own drag over the suite, %, and the largest.
+/// The mean absolute apogee error with hpr's own drag over the suite, %, and the largest: each
+/// apogee as the measured one was measured ([`RocketRow::own_judged_m`]).
 pub fn own_drag_error(rows: &[RocketRow]) -> (f64, f64) {
-    let errors: Vec<f64> = rows.iter().map(|r| error_pct(r.own_m, r.measured_m)).collect();
+    let errors: Vec<f64> = rows.iter().map(|r| error_pct(r.own_judged_m(), r.measured_m)).collect();
     (mean_abs(errors.iter().copied()).0, errors.iter().fold(0.0, |m: f64, e| m.max(e.abs())))
 }
 
@@ -317,48 +400,51 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
         out,
         "Written by `cargo run -p hpr-validation --bin real-flights` from `validation/real-flights/flights.json` (the eight rockets of RocketPy's real-flight notebooks, with their sources and assumptions: `validation/real-flights/README.md`) and RocketPy 1.13's flights of the same inputs (`validation/rocketpy/reference/real-flights.json`, recorded by `validation/rocketpy/real_flights.py`); `validation/tests/real_flights_shared_data.rs` holds it to the code. The thrust curves, the teams' drag curves and the logs are RocketPy's data files (MIT licence).\n"
     );
-    let _ = writeln!(out, "Every flight here flies the day's air (`validation/real-flights/weather/`: the ERA5 reanalysis of the launch hour where the data has it, else the pad's pressure and temperature from the log with the standard lapse rate; Valetudo, with neither, the standard atmosphere). Apogees are the centre of mass's geometric height gained from the pad; the measured ones are barometric altimeters' (satellite heights beside them where a log has them: see below).\n");
+    let _ = writeln!(out, "Every flight here flies the day's air (`validation/real-flights/weather/`: the ERA5 reanalysis of the launch hour where the data has it; at Spaceport America, whose files are not in the data, the flight's own sounding, the pad's pressure from the log and the air column's mean temperature from the log's pressure against its satellite heights; Valetudo, with neither, the standard atmosphere). hpr's apogee is the centre of mass's geometric height gained from the pad. Every measured apogee is a barometric altimeter's (the instrument of each: `validation/real-flights/README.md`), which turns pressure into height with the standard atmosphere's temperature and so reads low in warm air, so each of hpr's and RocketPy's apogees is set beside it as such an altimeter riding along would read it in the day's air: the U.S. Standard Atmosphere 1976's pressure altitude at the apogee's pressure less the pad's (`validation/src/real_flights/altimeter.rs`).\n");
     let _ = writeln!(out, "## Apogee against the measured one\n");
-    let _ = writeln!(out, "| rocket | measured (m) | hpr, own drag (m) | error | hpr, team's drag (m) | error | RocketPy, team's drag (m) | error |");
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "| rocket | measured (m) | hpr, own drag (m) | as the altimeter reads it (m) | error | hpr, team's drag, as read (m) | error | RocketPy, team's drag, as read (m) | error |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let _ = writeln!(
             out,
-            "| {} | {:.0} | {:.0} | {:+.1}% | {:.0} | {:+.1}% | {} | {} |",
+            "| {} | {:.0} | {:.0} | {:.0} | {:+.1}% | {:.0} | {:+.1}% | {} | {} |",
             r.name,
             r.measured_m,
             r.own_m,
-            error_pct(r.own_m, r.measured_m),
-            r.team_m,
-            error_pct(r.team_m, r.measured_m),
-            opt(r.rocketpy_m, 0),
-            r.rocketpy_m.map_or("—".into(), |v| format!("{:+.1}%", error_pct(v, r.measured_m))),
+            r.own_judged_m(),
+            error_pct(r.own_judged_m(), r.measured_m),
+            r.team_judged_m(),
+            error_pct(r.team_judged_m(), r.measured_m),
+            opt(r.rocketpy_judged_m(), 0),
+            r.rocketpy_judged_m().map_or("—".into(), |v| format!("{:+.1}%", error_pct(v, r.measured_m))),
         );
     }
     let (own_mae, own_max) = own_drag_error(rows);
-    let (team_mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.team_m, r.measured_m)));
-    let (rp_mae, rp_n) = mean_abs(rows.iter().filter_map(|r| r.rocketpy_m.map(|v| error_pct(v, r.measured_m))));
+    let (team_mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.team_judged_m(), r.measured_m)));
+    let (rp_mae, rp_n) =
+        mean_abs(rows.iter().filter_map(|r| r.rocketpy_judged_m().map(|v| error_pct(v, r.measured_m))));
     let _ = writeln!(
         out,
-        "| **mean absolute error** | | | **{own_mae:.1}%** | | **{team_mae:.1}%** | | **{}** |\n",
+        "| **mean absolute error** | | | | **{own_mae:.1}%** | | **{team_mae:.1}%** | | **{}** |\n",
         if rp_n > 0 { format!("{rp_mae:.1}%") } else { "—".into() }
     );
     let _ = writeln!(
         out,
-        "hpr's own drag: mean absolute error {own_mae:.1}% over {} rockets, the largest {own_max:.1}%.\n",
+        "hpr's own drag: mean absolute error {own_mae:.1}% over {} rockets, the largest {own_max:.1}% (each apogee as the measured one was measured).\n",
         rows.len()
     );
+    geometric_against_measured(&mut out, rows);
     barometric_and_satellite(&mut out, rows);
     boost_and_coast(&mut out, rows);
     variants(&mut out, rows);
     let _ = writeln!(out, "## Against the logs\n");
-    let _ = writeln!(out, "Times from ignition; the log's ignition is put where the log and the flight each first pass 10 m. The RMS is of hpr's altitude less the log's over the log's ascent. The fitted scale is `hpr_formats::flight_log::fit_drag`'s (`hpr compare DESIGN LOG --fit`): the factor on hpr's own C_D0 that makes the flight's altitude nearest the log's, with its uncertainty from the RMS's curvature (a lower bound: a log's errors are correlated in time).\n");
-    let _ = writeln!(out, "| rocket | time to apogee, log (s) | hpr own (s) | hpr team (s) | top speed, hpr own (m/s) | hpr team (m/s) | RocketPy (m/s) | altitude RMS, own (m) | team (m) | own drag scale fitted to the log | RMS there (m) |");
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "Times from ignition; the log's ignition is put where the log and the flight each first pass 10 m. The RMS is of hpr's altitude less the log's over the log's ascent. The fitted scale is `hpr_formats::flight_log::fit_drag`'s (`hpr compare DESIGN LOG --fit`): the factor on hpr's own C_D0 that makes the flight's altitude nearest the log's, with its uncertainty from the RMS's curvature (a lower bound: a log's errors are correlated in time); fitted to the log as it is (barometric readings against hpr's geometric heights, as `hpr compare` does), and to the log read back as geometric heights in the day's air (each reading turned into the height gained at which the air's pressure is the one the altimeter read): like with like.\n");
+    let _ = writeln!(out, "| rocket | time to apogee, log (s) | hpr own (s) | hpr team (s) | top speed, hpr own (m/s) | hpr team (m/s) | RocketPy (m/s) | altitude RMS, own (m) | team (m) | own drag scale fitted to the log | RMS there (m) | fitted to the log read as geometric heights | RMS there (m) |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let _ = writeln!(
             out,
-            "| {} | {} | {:.1} | {:.1} | {:.0} | {:.0} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {:.1} | {:.1} | {:.0} | {:.0} | {} | {} | {} | {} | {} | {} | {} |",
             r.name,
             opt(r.log_apogee_time_s, 1),
             r.own_apogee_time_s,
@@ -370,12 +456,14 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
             opt(r.team_rms_m, 0),
             r.fitted_drag_scale.map_or("—".into(), |[k, sd, _]| format!("{k:.3} ± {sd:.3}")),
             opt(r.fitted_drag_scale.map(|f| f[2]), 0),
+            r.fitted_drag_scale_geometric.map_or("—".into(), |[k, sd, _]| format!("{k:.3} ± {sd:.3}")),
+            opt(r.fitted_drag_scale_geometric.map(|f| f[2]), 0),
         );
     }
     let (own_rms, n) = mean_abs(rows.iter().filter_map(|r| r.own_rms_m));
     let (team_rms, _) = mean_abs(rows.iter().filter_map(|r| r.team_rms_m));
     let (time_err, _) = mean_abs(rows.iter().filter_map(|r| r.log_apogee_time_s.map(|t| r.own_apogee_time_s - t)));
-    let _ = writeln!(out, "| **mean over the {n} logs** | | mean abs. difference {time_err:.1} s | | | | | **{own_rms:.0}** | **{team_rms:.0}** | | |\n");
+    let _ = writeln!(out, "| **mean over the {n} logs** | | mean abs. difference {time_err:.1} s | | | | | **{own_rms:.0}** | **{team_rms:.0}** | | | | |\n");
     let _ = writeln!(out, "## Same inputs as RocketPy\n");
     let _ = writeln!(out, "hpr flying RocketPy's inputs and conventions: the team's curve, the same mass and motor, no body lift, RocketPy's gravity and rotational equations (RocketPy-Team/RocketPy#1186), the rail left at the forward button. Bounds: apogee within {:.1}%, static margin within {:.2} calibres.\n", 100.0 * SAME_INPUTS_APOGEE_BOUND, SAME_INPUTS_MARGIN_BOUND_CAL);
     let _ = writeln!(out, "| rocket | RocketPy apogee (m) | hpr (m) | difference | RocketPy margin (cal) | hpr (cal) | difference | within bounds |");
@@ -436,6 +524,33 @@ pub fn markdown(suite: &Suite, rows: &[RocketRow]) -> String {
     out
 }
 
+/// The geometric apogees against the barometric measured ones, as the reports before the
+/// altimeter's reading compared them.
+fn geometric_against_measured(out: &mut String, rows: &[RocketRow]) {
+    let _ = writeln!(out, "Geometric apogees against the barometric measured ones, as this report compared them before it read hpr's apogee as an altimeter does, and what the altimeter's reading is of the geometric gain:\n");
+    let _ = writeln!(out, "| rocket | measured (m) | hpr, own drag, geometric (m) | error | hpr, team's drag, geometric (m) | error | RocketPy, geometric (m) | error | altimeter's reading over the geometric gain, own drag |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let _ = writeln!(
+            out,
+            "| {} | {:.0} | {:.0} | {:+.1}% | {:.0} | {:+.1}% | {} | {} | {:.3} |",
+            r.name,
+            r.measured_m,
+            r.own_m,
+            error_pct(r.own_m, r.measured_m),
+            r.team_m,
+            error_pct(r.team_m, r.measured_m),
+            opt(r.rocketpy_m, 0),
+            r.rocketpy_m.map_or("—".into(), |v| format!("{:+.1}%", error_pct(v, r.measured_m))),
+            r.own_altimeter_m / r.own_m,
+        );
+    }
+    let (own, _) = mean_abs(rows.iter().map(|r| error_pct(r.own_m, r.measured_m)));
+    let (team, _) = mean_abs(rows.iter().map(|r| error_pct(r.team_m, r.measured_m)));
+    let (rp, _) = mean_abs(rows.iter().filter_map(|r| r.rocketpy_m.map(|v| error_pct(v, r.measured_m))));
+    let _ = writeln!(out, "| **mean absolute error** | | | **{own:.1}%** | | **{team:.1}%** | | **{rp:.1}%** | |\n");
+}
+
 /// The satellite apogees beside the barometric ones, and hpr's against them.
 fn barometric_and_satellite(out: &mut String, rows: &[RocketRow]) {
     let _ = writeln!(out, "## Barometric and satellite heights\n");
@@ -466,25 +581,26 @@ fn barometric_and_satellite(out: &mut String, rows: &[RocketRow]) {
 /// accelerometer.
 fn boost_and_coast(out: &mut String, rows: &[RocketRow]) {
     let _ = writeln!(out, "## Boost and coast\n");
-    let _ = writeln!(out, "The top speed comes at burnout: it says how well the motor and the mass are flown, before the coast says how well the drag is. A log's speed column, where it has one, is its instrument's (a barometer's derivative, or an accelerometer's integral corrected by the barometer); \"from the altitude\" is the largest slope of a least-squares parabola through each second of the log's altitude (a barometer's noise averaged out; a log at one sample a second has none); \"from the accelerometer\" is the log's accelerometer less its reading on the pad, integrated from the pad: along the rocket's axis (a speed along the path, set against hpr's top airspeed) or, for a flight computer's vertical acceleration, vertical. The difference is against the accelerometer's where there is one, else the altitude's:\n");
+    let _ = writeln!(out, "The top speed comes at burnout: it says how well the motor and the mass are flown, before the coast says how well the drag is. A log's speed column, where it has one, is its instrument's (a barometer's derivative, or an accelerometer's integral corrected by the barometer); \"from the altitude\" is the largest slope of a least-squares parabola through each second of the log's altitude (a barometer's noise averaged out; a log at one sample a second has none), of its barometric readings as they are and read back as geometric heights in the day's air (like with like); \"from the accelerometer\" is the log's accelerometer less its reading on the pad, integrated from the pad: along the rocket's axis (a speed along the path, set against hpr's top airspeed) or, for a flight computer's vertical acceleration, vertical. The difference is against the accelerometer's where there is one, else the altitude's read as geometric heights:\n");
     let _ = writeln!(
         out,
-        "| rocket | log's speed column (m/s) | from the altitude (m/s) | from the accelerometer (m/s) | hpr, own drag (m/s) | difference | apogee error, own drag |"
+        "| rocket | log's speed column (m/s) | from the altitude (m/s) | from the altitude read as geometric heights (m/s) | from the accelerometer (m/s) | hpr, own drag (m/s) | difference | apogee error, own drag |"
     );
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
     for r in rows {
         let Some((log, own)) = r.boost_speeds_m_s() else { continue };
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {} | {own:.0}{} | {:+.1}% | {:+.1}% |",
+            "| {} | {} | {} | {} | {} | {own:.0}{} | {:+.1}% | {:+.1}% |",
             r.name,
             opt(r.log_top_vertical_speed_m_s, 0),
             opt(r.log_altitude_top_speed_m_s, 0),
+            opt(r.geometric_altitude_top_speed_m_s, 0),
             r.accelerometer_top_speed_m_s
                 .map_or("—".into(), |(v, axial)| format!("{v:.0} ({})", if axial { "axial" } else { "vertical" })),
             if matches!(r.accelerometer_top_speed_m_s, Some((_, true))) { " (airspeed)" } else { " (vertical)" },
             error_pct(own, log),
-            error_pct(r.own_m, r.measured_m),
+            error_pct(r.own_judged_m(), r.measured_m),
         );
     }
     let _ = writeln!(out, "\n### The coast's drag, from the accelerometer\n");
@@ -564,8 +680,8 @@ fn coast_summary(out: &mut String, r: &RocketRow) {
 /// What each of [`VARIANTS`] moves: the own-drag apogee errors and their mean, and the top
 /// vertical speed against the log's.
 fn variants(out: &mut String, rows: &[RocketRow]) {
-    let _ = writeln!(out, "## What the finish and the nozzle move\n");
-    let _ = writeln!(out, "hpr's own drag with each design assumption changed in turn: every surface smooth paint (20 µm, OpenRocket's \"smooth paint\") or hydraulically smooth in place of regular paint (60 µm), and the nozzle's pressure thrust (the thrust curve taken as measured at the standard sea-level pressure, gaining (p_test − p) A_exit in the air flown, the exit the notebook's nozzle radius; Bella Lui's, wider than its motor, is left out). Apogee errors against the measured apogees:\n");
+    let _ = writeln!(out, "## What the finish, the nozzle and the base drag move\n");
+    let _ = writeln!(out, "hpr's own drag with each design assumption changed in turn: every surface smooth paint (20 µm, OpenRocket's \"smooth paint\") or hydraulically smooth in place of regular paint (60 µm), and the nozzle's pressure thrust (the thrust curve taken as measured at the standard sea-level pressure, gaining (p_test − p) A_exit in the air flown, the exit the notebook's nozzle radius; Bella Lui's, wider than its motor, is left out); and the base drag as Hoerner's (`BaseDrag::Hoerner`: the base pressure following the boundary layer the body's friction leaves at the base, 0.029 (d_base/d)³/√C_Df on the frontal area, grown with Mach number as OpenRocket's 0.12 + 0.13 M² grows) in place of OpenRocket's, which hpr flies by default. Apogee errors against the measured apogees, each as the measured one was measured:\n");
     let mut header = "| rocket | as flown |".to_string();
     let mut rule = "|---|---|".to_string();
     for (name, _) in VARIANTS {
@@ -574,19 +690,19 @@ fn variants(out: &mut String, rows: &[RocketRow]) {
     }
     let _ = writeln!(out, "{header}\n{rule}");
     for r in rows {
-        let mut line = format!("| {} | {:+.1}% |", r.name, error_pct(r.own_m, r.measured_m));
-        for apogee in &r.variant_apogees_m {
-            line.push_str(&format!(" {:+.1}% |", error_pct(*apogee, r.measured_m)));
+        let mut line = format!("| {} | {:+.1}% |", r.name, error_pct(r.own_judged_m(), r.measured_m));
+        for k in 0..r.variant_apogees_m.len() {
+            line.push_str(&format!(" {:+.1}% |", error_pct(r.variant_judged_m(k), r.measured_m)));
         }
         let _ = writeln!(out, "{line}");
     }
     let mut line = format!("| **mean absolute error** | **{:.1}%** |", own_drag_error(rows).0);
     for k in 0..VARIANTS.len() {
-        let (mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.variant_apogees_m[k], r.measured_m)));
+        let (mae, _) = mean_abs(rows.iter().map(|r| error_pct(r.variant_judged_m(k), r.measured_m)));
         line.push_str(&format!(" **{mae:.1}%** |"));
     }
     let _ = writeln!(out, "{line}\n");
-    let nozzle = VARIANTS.iter().position(|(_, v)| v.nozzle_exit && v.roughness_m == REGULAR_PAINT_ROUGHNESS_M);
+    let nozzle = VARIANTS.iter().position(|(_, v)| *v == Variant { nozzle_exit: true, ..SUITE });
     let Some(k) = nozzle else { return };
     let _ = writeln!(
         out,
@@ -656,7 +772,11 @@ pub fn readme(suite: &Suite) -> String {
             );
         }
         let _ = writeln!(out, "- The team's drag: {}.", r.drag.source);
-        let _ = writeln!(out, "- Measured apogee: {} m, {}.", r.measured.apogee_agl_m, r.measured.source);
+        let _ = writeln!(
+            out,
+            "- Measured apogee: {} m, {}; {}: {}.",
+            r.measured.apogee_agl_m, r.measured.source, r.measured.kind, r.measured.instrument
+        );
         match &r.log {
             Some(log) => {
                 let _ = writeln!(

@@ -33,6 +33,7 @@ const EXPECTED: &[(ModelKind, &str)] = &[
     (ModelKind::Recovery, "canopy"),
     (ModelKind::Recovery, "drag_area"),
     (ModelKind::Motor, "thrust_curve"),
+    (ModelKind::Motor, "hybrid"),
 ];
 
 fn descriptors() -> Vec<&'static ModelDescriptor> {

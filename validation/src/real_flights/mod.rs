@@ -8,6 +8,7 @@
 //! RocketPy's data folder ([`spec::rocketpy_data_dir`]); without it nothing here runs.
 
 pub mod evidence;
+pub mod hybrid;
 pub mod log;
 pub mod motor;
 pub mod report;

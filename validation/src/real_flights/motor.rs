@@ -1,8 +1,9 @@
-//! The teams' motors as hpr thrust-curve motors, from RocketPy's motor definitions in the
-//! notebooks: the thrust file read as RocketPy reads it, cut at the notebook's burn time (or
-//! stretched to its reshaped burn and impulse), the propellant mass from the grains (and a
-//! hybrid's oxidizer tank), and the length set so hpr's motor, whose centre stays at
-//! mid-length, puts the loaded motor's centre where the notebook's is.
+//! The teams' motors as hpr motors, from RocketPy's motor definitions in the notebooks: the
+//! thrust file read as RocketPy reads it, cut at the notebook's burn time (or stretched to its
+//! reshaped burn and impulse). A solid or generic motor is a thrust-curve motor, its propellant
+//! mass from the grains and its length set so hpr's motor, whose centre stays at mid-length,
+//! puts the loaded motor's centre where the notebook's is; a hybrid is hpr's hybrid motor
+//! ([`super::hybrid`]), its tank and grain where the notebook puts them.
 
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -182,8 +183,21 @@ pub fn motor(spec: &RocketSpec, notebook: bool, nozzle_exit: bool) -> Result<(Mo
     // there, forward when the motor's coordinates run toward its chamber.
     let nozzle_m = spec.motor_origin_m - sign * number(definition, "nozzle_position");
     let designation = file.rsplit('/').next().unwrap_or(file).trim_end_matches(".eng").trim_end_matches(".csv");
+    let manufacturer = definition["manufacturer"].as_str().unwrap_or(&spec.team).to_string();
+    let exit_m = if nozzle_exit { nozzle_exit_diameter_m(definition, spec.motor_diameter_m) } else { None };
+    if definition["class"].as_str() == Some("HybridMotor") {
+        let source = format!(
+            "RocketPy data/{file} thrust ({} notebook's burn); the dry mass, oxidizer tank and grain as the notebook's HybridMotor places them, forward of the nozzle",
+            spec.notebook
+        );
+        let from_nozzle = |position: f64| (position - number(definition, "nozzle_position")) * sign;
+        let identity = [manufacturer, designation.to_string(), source];
+        let motor =
+            super::hybrid::hybrid_motor(definition, points, from_nozzle, identity, spec.motor_diameter_m, exit_m)?;
+        return Ok((motor, nozzle_m));
+    }
     let model = ThrustCurveMotor::new(ThrustCurveSpec {
-        manufacturer: definition["manufacturer"].as_str().unwrap_or(&spec.team).to_string(),
+        manufacturer,
         designation: designation.to_string(),
         diameter_m: spec.motor_diameter_m,
         length_m: 2.0 * centre_m,
@@ -195,11 +209,7 @@ pub fn motor(spec: &RocketSpec, notebook: bool, nozzle_exit: bool) -> Result<(Mo
             "RocketPy data/{file} thrust ({} notebook's burn); masses from the notebook's motor; length set to place the loaded motor's centre as the notebook's",
             spec.notebook
         )),
-        nozzle_exit_diameter_m: if nozzle_exit {
-            nozzle_exit_diameter_m(definition, spec.motor_diameter_m)
-        } else {
-            None
-        },
+        nozzle_exit_diameter_m: exit_m,
     })?;
     Ok((Motor::new(Arc::new(model), None)?, nozzle_m))
 }

@@ -133,7 +133,7 @@ fn misuse_is_refused_with_what_was_expected_and_given() {
     rocket.add_nose(NoseShape::Ogive, 0.2, "abs", NoseOptions::default()).unwrap();
     assert_eq!(
         error(rocket.add_fins(3, FinOptions::trapezoidal(0.1, 0.04, 0.045, 0.05, 0.003, "birch_plywood"))),
-        "fins go on a body tube, got them after the nose `nose`; add a tube first"
+        "fins go on a body tube or a transition, got them after the nose `nose`; add a tube first"
     );
     assert_eq!(
         error(rocket.add_nose(NoseShape::Conical, 0.2, "abs", NoseOptions::default())),
@@ -298,4 +298,42 @@ fn drag_is_positive_grows_with_roughness_and_falls_under_thrust() {
     }
     assert!(Rocket::validated_mach_limit() > 0.5 && Rocket::validated_mach_limit() < 1.0);
     assert_eq!(rocket.validated_mach_limit(), Rocket::validated_mach_limit());
+}
+
+/// A nose and a 0.9 m tube of the page's 54 mm rocket, a 12 cm boattail to 40 mm when
+/// `boattail`, then the fins `fins` adds on the last of them.
+fn finned(boattail: bool, fins: impl FnOnce(&mut Rocket) -> hpr_api::Result<usize>) -> hpr_api::Result<Rocket> {
+    let mut rocket = Rocket::new("finned", 0.0563)?;
+    rocket.add_nose(NoseShape::Ogive, 0.22, "abs", NoseOptions::default())?;
+    rocket.add_tube(0.9, 0.00115, "kraft_phenolic", TubeOptions::default())?;
+    if boattail {
+        rocket.add_transition(0.12, 0.04, 0.0015, "kraft_phenolic", TransitionOptions::default())?;
+    }
+    fins(&mut rocket)?;
+    Ok(rocket)
+}
+
+#[test]
+fn free_form_fins_from_a_trapezoids_corners_are_the_trapezoid() {
+    let trapezoid = FinOptions::trapezoidal(0.1, 0.04, 0.045, 0.05, 0.003, "birch_plywood");
+    let points = vec![[0.0, 0.0], [0.05, 0.045], [0.09, 0.045], [0.1, 0.0]];
+    let a = finned(false, |r| r.add_fins(3, trapezoid.clone())).unwrap();
+    let b = finned(false, |r| r.add_free_form_fins(3, points, trapezoid.clone())).unwrap();
+    let (ma, mb) = (a.static_margin_cal(0.0, 0.3).unwrap(), b.static_margin_cal(0.0, 0.3).unwrap());
+    assert!((ma - mb).abs() < 1e-9, "{ma} against {mb}");
+    assert!((a.structure_mass().mass_kg - b.structure_mass().mass_kg).abs() < 1e-12);
+    let error = finned(false, |r| r.add_free_form_fins(3, vec![[0.0, 0.0], [0.1, 0.0]], trapezoid)).unwrap_err();
+    assert_eq!(error.to_string(), "a free-form fin needs at least 3 points, got 2");
+}
+
+#[test]
+fn fins_on_a_boattail_go_on_it_and_steady_the_rocket() {
+    let options = FinOptions::trapezoidal(0.1, 0.04, 0.045, 0.05, 0.003, "birch_plywood");
+    let finned_boattail = finned(true, |r| r.add_fins(3, options.clone())).unwrap();
+    assert_eq!(finned_boattail.components().last().unwrap().parent, Some(2), "the fins are the boattail's");
+    let bare_boattail = finned(true, |r| r.add_mass(0.0, MassOptions::default())).unwrap();
+    let (with, without) =
+        (finned_boattail.static_margin_cal(0.0, 0.3).unwrap(), bare_boattail.static_margin_cal(0.0, 0.3).unwrap());
+    // Without fins the boattail's negative lift leaves the body unstable; the fins steady it.
+    assert!(without < 0.0 && with > 3.0, "{with} with the fins against {without} without");
 }

@@ -226,6 +226,20 @@ impl Rocket {
         Ok(index)
     }
 
+    /// The last body part, which must be a body tube or a transition, for fins.
+    fn last_tube_or_transition(&self, what: &str) -> Result<usize> {
+        let index = self.last_body(what)?;
+        let part = &self.components()[index];
+        if !matches!(part.kind, ComponentKind::BodyTube(_) | ComponentKind::Transition(_)) {
+            return Err(HprError::invalid(format!(
+                "{what} go on a body tube or a transition, got them after the {} `{}`; add a tube first",
+                part.kind.label(),
+                part.name
+            )));
+        }
+        Ok(index)
+    }
+
     fn add_body(&mut self, name: String, kind: ComponentKind) -> Result<usize> {
         let is_nose = matches!(kind, ComponentKind::Nose(_));
         if self.components().is_empty() && !is_nose {
@@ -328,32 +342,53 @@ impl Rocket {
         self.add_body(name_or(&options.name, "transition"), ComponentKind::Transition(transition))
     }
 
-    /// A set of `count` trapezoidal fins on the tube before them.
+    /// A set of `count` trapezoidal fins on the tube (or transition) before them.
     pub fn add_fins(&mut self, count: u32, options: FinOptions) -> Result<usize> {
-        let parent = self.last_tube("fins")?;
+        let planform = Planform::Trapezoidal {
+            root_chord_m: options.root_chord_m,
+            tip_chord_m: options.tip_chord_m,
+            span_m: options.span_m,
+            sweep_m: options.sweep_m,
+        };
+        self.add_fins_of(count, planform, options)
+    }
+
+    /// A set of `count` free-form fins on the tube (or transition) before them: the outline's
+    /// `[x, y]` points (m, `x` aft along the body, `y` out from it) from the root's leading
+    /// edge round to its trailing edge, both on `y = 0` (see [`Planform::FreeForm`]).
+    /// `options`' chords, span and sweep are not used.
+    pub fn add_free_form_fins(&mut self, count: u32, points_m: Vec<[f64; 2]>, options: FinOptions) -> Result<usize> {
+        self.add_fins_of(count, Planform::FreeForm { points_m }, options)
+    }
+
+    /// A fin set of this outline. Fins on a transition (a boattail) take its radius at their
+    /// middle as the body's they stand on, their root taken as along a cylinder of it.
+    fn add_fins_of(&mut self, count: u32, planform: Planform, options: FinOptions) -> Result<usize> {
+        let parent = self.last_tube_or_transition("fins")?;
         if count == 0 {
             return Err(HprError::invalid("a fin set needs at least one fin, got 0"));
         }
         hpr_api::require_positive("a fin's thickness", options.thickness_m, "m")?;
         hpr_api::require_finite("a fin's cant", options.cant_deg, "deg")?;
+        let root_chord_m = match &planform {
+            Planform::Trapezoidal { root_chord_m, .. } | Planform::Elliptical { root_chord_m, .. } => *root_chord_m,
+            Planform::FreeForm { points_m } => match (points_m.first(), points_m.last()) {
+                (Some(first), Some(last)) => last[0] - first[0],
+                _ => 0.0,
+            },
+        };
         // A hand-built fin is a plate: thinner than its root chord (a design file may hold a
         // thicker block, which the compiled rocket accepts).
-        if options.root_chord_m.is_finite() && options.root_chord_m > 0.0 && options.thickness_m >= options.root_chord_m
-        {
+        if root_chord_m.is_finite() && root_chord_m > 0.0 && options.thickness_m >= root_chord_m {
             let name = name_or(&options.name, "fins");
             return Err(HprError::invalid(format!(
-                "the fin set `{name}`'s thickness must be less than its root chord of {} m, got {} m",
-                options.root_chord_m, options.thickness_m
+                "the fin set `{name}`'s thickness must be less than its root chord of {root_chord_m} m, got {} m",
+                options.thickness_m
             )));
         }
         let fins = FinSet {
             count,
-            planform: Planform::Trapezoidal {
-                root_chord_m: options.root_chord_m,
-                tip_chord_m: options.tip_chord_m,
-                span_m: options.span_m,
-                sweep_m: options.sweep_m,
-            },
+            planform,
             thickness_m: options.thickness_m,
             cross_section: options.cross_section,
             cant_rad: options.cant_deg.to_radians(),

@@ -23,4 +23,5 @@ pub mod motor_file;
 pub mod ork;
 pub mod rse;
 pub mod size_limit;
+pub mod thrust_points;
 pub mod weather;

@@ -9,7 +9,8 @@ use super::curve::check_row;
 /// are skipped, fields may carry spaces around them and lines may end in `\r`. One header line
 /// (fields that are not numbers, such as `mach,cd`) is allowed before the first row. Every row
 /// must have exactly two numbers, a finite Mach number zero or more, strictly above the row
-/// before (RocketPy would sort and merge; hpr says where the file is out of order instead), and a
+/// before (RocketPy would sort and merge; hpr says where the file is out of order and how to
+/// mend it instead: a file out of order may be two curves pasted together), and a
 /// finite drag coefficient zero or more. Errors are [`HprError::Parse`] naming `file_name` and
 /// the 1-based line.
 pub fn read_drag_curve_csv(text: &str, file_name: &str) -> Result<Vec<[f64; 2]>> {
@@ -76,7 +77,7 @@ fn read_rows(text: &str, file_name: &str, in_order: bool) -> Result<Vec<[f64; 2]
                 return Err(error(
                     line_number,
                     format!(
-                        "mach must increase from row to row, got {mach} after {previous_mach} on line {previous_line}"
+                        "mach must increase from row to row, got {mach} after {previous_mach} on line {previous_line}; sort the rows by Mach number, one row a Mach number, or read the file in any order (Python's `DragTable.from_csv(..., any_order=True)` sorts it and averages repeated rows)"
                     ),
                 ));
             }
@@ -154,7 +155,7 @@ mod tests {
         assert_eq!(message("0.1,0.5\nmach,cd\n"), "drag.csv line 2: expected a number, found `mach`");
         assert_eq!(
             message("0.1,0.5\n\n0.1,0.6\n"),
-            "drag.csv line 3: mach must increase from row to row, got 0.1 after 0.1 on line 1"
+            "drag.csv line 3: mach must increase from row to row, got 0.1 after 0.1 on line 1; sort the rows by Mach number, one row a Mach number, or read the file in any order (Python's `DragTable.from_csv(..., any_order=True)` sorts it and averages repeated rows)"
         );
         assert_eq!(
             message("0.1,-0.5\n"),

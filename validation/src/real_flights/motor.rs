@@ -16,38 +16,8 @@ use serde_json::Value;
 use super::spec::{read_text, rocketpy_data_dir, RocketSpec};
 
 /// The thrust points of a RocketPy thrust source: a RASP `.eng` whose header may be missing
-/// (RocketPy reads a file whose header sits in a comment) or a two-column CSV of time and
-/// thrust. Text after `;` is a comment; a line that is not two numbers (a header) is skipped.
-pub fn read_thrust_points(text: &str, file: &str) -> Result<Vec<[f64; 2]>> {
-    let mut points: Vec<[f64; 2]> = Vec::new();
-    for (index, raw) in text.lines().enumerate() {
-        let line = raw.split(';').next().unwrap_or("").trim();
-        if line.is_empty() {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(|c: char| c == ',' || c.is_whitespace()).filter(|f| !f.is_empty()).collect();
-        let numbers: Vec<f64> = fields.iter().filter_map(|f| f.parse().ok()).collect();
-        if fields.len() != 2 || numbers.len() != 2 {
-            if points.is_empty() {
-                continue;
-            }
-            return Err(HprError::Parse {
-                file: file.into(),
-                line: index + 1,
-                message: format!("expected a time and a thrust, found `{line}`"),
-            });
-        }
-        points.push([numbers[0], numbers[1]]);
-    }
-    if points.is_empty() {
-        return Err(HprError::Parse {
-            file: file.into(),
-            line: 0,
-            message: "expected thrust points, found none".into(),
-        });
-    }
-    Ok(points)
-}
+/// or a two-column CSV (read as hpr reads such files for its users).
+pub use hpr_formats::thrust_points::read_thrust_points;
 
 fn thrust_at(points: &[[f64; 2]], t: f64) -> f64 {
     let i = points.partition_point(|p| p[0] < t);

@@ -59,3 +59,22 @@ fn a_design_against_a_log_of_its_own_flight_has_no_error_and_a_lower_log_more_dr
     assert!(String::from_utf8_lossy(&missing.stderr).contains("needs a design file and a log"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_log_of_its_own_flight_asks_for_no_mach_dependent_correction() {
+    let dir = std::env::temp_dir().join(format!("hpr-compare-mach-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let design =
+        std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/real-flights/bella-lui.hpr"));
+    let same = log_of_own_flight(&dir, &design, 1.0);
+    let out =
+        hpr(&["compare", design.to_str().unwrap(), same.to_str().unwrap(), "--altitude-unit", "ft", "--fit-mach"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let fitted = text.split("drag fitted to the log with Mach: (").nth(1).unwrap();
+    let numbers: Vec<f64> = fitted.split([' ', '×', '(', ')']).filter_map(|w| w.parse().ok()).collect();
+    // scale ± sd, slope ± sd: the flight's own drag, uncorrected.
+    assert!((numbers[0] - 1.0).abs() < 0.005 && numbers[2].abs() < 0.02, "{text}");
+    assert!(text.contains("over Mach 0.0"), "{text}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

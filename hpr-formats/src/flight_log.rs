@@ -175,13 +175,18 @@ pub fn ascent(flight: &Flight) -> Result<Vec<[f64; 2]>> {
     Ok(times.iter().zip(&heights).filter(|(t, _)| **t <= apogee_t).map(|(t, h)| [*t, h - start]).collect())
 }
 
-/// Compares an ascent ([`ascent`]) with `log`.
-pub fn compare_ascent(log: &FlightLog, ascent: &[[f64; 2]]) -> Result<LogComparison> {
+/// The log's time at the ascent's ignition, s: where each first passes [`LAUNCH_DETECT_M`].
+pub fn time_offset(log: &FlightLog, ascent: &[[f64; 2]]) -> Result<f64> {
     let none = |what: &str| {
         HprError::invalid(format!("the {what} never passes {LAUNCH_DETECT_M} m, so the two can't be timed together"))
     };
-    let offset = time_passing(&log.samples, LAUNCH_DETECT_M).ok_or_else(|| none("log"))?
-        - time_passing(ascent, LAUNCH_DETECT_M).ok_or_else(|| none("flight"))?;
+    Ok(time_passing(&log.samples, LAUNCH_DETECT_M).ok_or_else(|| none("log"))?
+        - time_passing(ascent, LAUNCH_DETECT_M).ok_or_else(|| none("flight"))?)
+}
+
+/// Compares an ascent ([`ascent`]) with `log`.
+pub fn compare_ascent(log: &FlightLog, ascent: &[[f64; 2]]) -> Result<LogComparison> {
+    let offset = time_offset(log, ascent)?;
     let [apogee_t, apogee_m] = log.apogee();
     let compared: Vec<[f64; 2]> = log.samples.iter().copied().filter(|s| s[0] >= offset && s[0] <= apogee_t).collect();
     let sum: f64 = compared.iter().map(|s| (value_at(ascent, s[0] - offset) - s[1]).powi(2)).sum();

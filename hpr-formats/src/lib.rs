@@ -19,6 +19,7 @@ pub mod from_file;
 pub mod geodetic_track;
 pub mod geojson;
 pub mod kml;
+pub mod mach_drag_fit;
 pub mod motor_file;
 pub mod ork;
 pub mod rse;

@@ -1,6 +1,7 @@
 //! `hpr compare DESIGN LOG`: fly a design and hold it against a flight log (an altimeter's or
 //! flight computer's CSV export): the apogee's error, the altitude RMS over the ascent and the
-//! time offset, and with `--fit` the drag scale that best matches the log, with its uncertainty.
+//! time offset, and with `--fit` the drag scale that best matches the log, with its uncertainty;
+//! with `--fit-mach` a correction that changes with the Mach number.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -8,6 +9,7 @@ use std::path::PathBuf;
 use hpr_api::{HprError, Result};
 use hpr_engine::flight::Flight;
 use hpr_formats::flight_log::{compare, fit_drag, FlightLog, LogColumns};
+use hpr_formats::mach_drag_fit::fit_drag_mach;
 
 use super::setup::{Setup, SetupArgs};
 
@@ -32,6 +34,10 @@ pub struct CompareArgs {
     /// Also find the factor on the drag that best matches the log.
     #[arg(long)]
     pub fit: bool,
+    /// Also find a correction on the drag that changes with the Mach number, `scale + slope·(M −
+    /// M_ref)`, `M_ref` the ascent's mean Mach number.
+    #[arg(long)]
+    pub fit_mach: bool,
 }
 
 /// Runs `hpr compare` and returns what it prints.
@@ -76,6 +82,25 @@ pub fn run(args: &CompareArgs) -> Result<String> {
             "drag fitted to the log: {:.3} ± {:.3} × {which} C_D0 (altitude RMS {:.1} m, apogee error {:+.2}%; {} flights)",
             fit.scale,
             fit.scale_sd,
+            fit.comparison.altitude_rms_m,
+            100.0 * fit.comparison.apogee_error_fraction,
+            fit.flights
+        );
+    }
+    if args.fit_mach {
+        let fit = fit_drag_mach(&rocket, &environment, rail_length_m, &options, &log)?;
+        let which = if options.drag.is_some() { "the drag table's" } else { "hpr's own" };
+        let _ = writeln!(
+            out,
+            "drag fitted to the log with Mach: ({:.3} ± {:.3} {:+.3} ± {:.3} × (Mach − {:.3})) × {which} C_D0, correlation {:+.2}, over Mach {:.2} to {:.2} (altitude RMS {:.1} m, apogee error {:+.2}%; {} flights)",
+            fit.scale,
+            fit.scale_sd,
+            fit.slope_per_mach,
+            fit.slope_sd,
+            fit.reference_mach,
+            fit.correlation,
+            fit.mach_range[0],
+            fit.mach_range[1],
             fit.comparison.altitude_rms_m,
             100.0 * fit.comparison.apogee_error_fraction,
             fit.flights

@@ -1,5 +1,6 @@
 //! The wrappers a dispersed flight flies through: a drag scaled by a factor (the rocket's own
-//! or the one it is given), and a wind scaled in speed and turned in direction.
+//! or the one it is given), and a wind scaled in speed and turned in direction; and a drag
+//! corrected in proportion to the Mach number, as a log's fit finds it.
 
 use std::sync::Arc;
 
@@ -20,6 +21,30 @@ pub struct ScaledDrag {
 impl Drag for ScaledDrag {
     fn cd0(&self, context: &DragContext) -> Result<f64> {
         Ok(self.scale * self.inner.cd0(context)?)
+    }
+
+    fn reference_diameter_m(&self) -> Option<f64> {
+        self.inner.reference_diameter_m()
+    }
+}
+
+/// A drag model's C_D0 times `scale + slope_per_mach · M`, never below zero: the correction a
+/// flight log's Mach-dependent drag fit finds (`hpr_formats::mach_drag_fit`).
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MachScaledDrag {
+    /// The drag model corrected.
+    pub inner: Arc<dyn Drag>,
+    /// The factor at Mach 0.
+    pub scale: f64,
+    /// How much the factor grows per unit of Mach number.
+    pub slope_per_mach: f64,
+}
+
+#[typetag::serde(name = "mach_scaled_drag")]
+impl Drag for MachScaledDrag {
+    fn cd0(&self, context: &DragContext) -> Result<f64> {
+        Ok((self.scale + self.slope_per_mach * context.mach).max(0.0) * self.inner.cd0(context)?)
     }
 
     fn reference_diameter_m(&self) -> Option<f64> {

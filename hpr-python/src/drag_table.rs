@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use hpr_api::Drag;
-use hpr_models::drag::{read_drag_curve_csv, DragTable};
+use hpr_models::drag::{read_drag_curve_csv, read_drag_curve_csv_any_order, DragTable};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -52,9 +52,14 @@ fn rows(name: &str, value: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 2]>> {
 }
 
 /// The rows of a RocketPy drag CSV file.
-fn csv_rows(path: &PathBuf) -> PyResult<Vec<[f64; 2]>> {
+fn csv_rows(path: &PathBuf, any_order: bool) -> PyResult<Vec<[f64; 2]>> {
     let text = hpr_formats::size_limit::read_text_file(path, hpr_formats::size_limit::InputKind::DragTable).py()?;
-    read_drag_curve_csv(&text, &path.display().to_string()).py()
+    let file = path.display().to_string();
+    if any_order {
+        read_drag_curve_csv_any_order(&text, &file).py()
+    } else {
+        read_drag_curve_csv(&text, &file).py()
+    }
 }
 
 #[pymethods]
@@ -75,20 +80,33 @@ impl PyDragTable {
     /// Reads a table from RocketPy's two-column drag CSV files (Mach, C_D0; a header line is
     /// allowed).
     ///
+    /// A file whose Mach numbers repeat or go back (some of RocketPy's examples are written
+    /// so) is refused by default, naming the line, since it may be two curves pasted together;
+    /// with ``any_order=True`` its rows are sorted by Mach number and the rows of one Mach
+    /// number averaged into one.
+    ///
     /// Args:
     ///     power_off: the path of the power-off curve's file.
     ///     power_on: the path of the power-on curve's file, if there is one.
     ///     reference_diameter_m: the diameter the coefficients are on, m, when it is not the
     ///         rocket's.
+    ///     any_order: True to take the rows in any order, sorted and merged (False by
+    ///         default).
     ///
     /// Raises:
-    ///     HprError: a file that can't be read, or a line that isn't two numbers (the message
-    ///         names the file and line).
+    ///     HprError: a file that can't be read, a line that isn't two numbers, or, without
+    ///         ``any_order``, a Mach number not above the row before (the message names the
+    ///         file and line).
     #[staticmethod]
-    #[pyo3(signature = (power_off, power_on=None, reference_diameter_m=None))]
-    fn from_csv(power_off: PathBuf, power_on: Option<PathBuf>, reference_diameter_m: Option<f64>) -> PyResult<Self> {
-        let power_off = csv_rows(&power_off)?;
-        let power_on = power_on.as_ref().map(csv_rows).transpose()?;
+    #[pyo3(signature = (power_off, power_on=None, reference_diameter_m=None, *, any_order=false))]
+    fn from_csv(
+        power_off: PathBuf,
+        power_on: Option<PathBuf>,
+        reference_diameter_m: Option<f64>,
+        any_order: bool,
+    ) -> PyResult<Self> {
+        let power_off = csv_rows(&power_off, any_order)?;
+        let power_on = power_on.as_ref().map(|path| csv_rows(path, any_order)).transpose()?;
         let table = DragTable::new(power_off, power_on, reference_diameter_m).py()?;
         Ok(Self { table: Arc::new(table) })
     }

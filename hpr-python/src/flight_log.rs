@@ -6,6 +6,7 @@ use std::path::PathBuf;
 
 use hpr_engine::flight::FlightOptions;
 use hpr_formats::flight_log::{fit_drag as fit_drag_to_log, FlightLog, LogColumns, LogComparison};
+use hpr_formats::mach_drag_fit::fit_drag_mach;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -119,7 +120,10 @@ pub fn comparison_dict<'py>(py: Python<'py>, c: &LogComparison) -> PyResult<Boun
 }
 
 /// The factor on the drag that makes the flight's altitude nearest a log's: golden-section
-/// search on the altitude RMS over the log's ascent, the factor between 0.2 and 5, to 0.1%.
+/// search on the altitude RMS over the log's ascent, the factor between 0.2 and 5, to 0.1%; or
+/// with ``mach=True`` a factor that changes with the Mach number, ``scale + slope_per_mach ×
+/// (Mach − reference_mach)``, found by least squares on the altitude residuals
+/// (Levenberg-Marquardt), ``reference_mach`` the mean Mach number of the ascent compared.
 ///
 /// Args:
 ///     rocket: the ``hpr.Rocket`` flown.
@@ -129,17 +133,21 @@ pub fn comparison_dict<'py>(py: Python<'py>, c: &LogComparison) -> PyResult<Boun
 ///     inclination_deg: the rail's angle above the horizon, degrees (90 by default).
 ///     heading_deg: the way the rail leans, degrees clockwise from north (0 by default).
 ///     drag_table: an ``hpr.DragTable`` to scale instead of hpr's own drag.
+///     mach: True to fit a factor that changes with the Mach number as well.
 ///
 /// Returns:
-///     A dictionary: ``scale`` (the factor on C_D0), ``scale_sd`` (its standard uncertainty,
-///     from the RMS's curvature with the residuals taken as independent: a lower bound, as a
-///     log's errors are correlated in time), ``flights`` (how many were flown to find it) and
-///     ``comparison`` (``Flight.compare``'s dictionary at that factor).
+///     A dictionary: ``scale`` (the factor on C_D0; with ``mach``, at ``reference_mach``),
+///     ``scale_sd`` (its standard uncertainty, with the residuals taken as independent: a
+///     lower bound, as a log's errors are correlated in time), ``flights`` (how many were
+///     flown to find it) and ``comparison`` (``Flight.compare``'s dictionary at that factor);
+///     with ``mach`` also ``reference_mach``, ``slope_per_mach`` and ``slope_sd``, the two's
+///     ``correlation``, and ``mach_range``, the fitted flight's lowest and highest Mach number
+///     on the ascent, where the correction is measured.
 ///
 /// Raises:
 ///     HprError: a flight that can't be flown, or a log or flight that never passes 10 m.
 #[pyfunction]
-#[pyo3(signature = (rocket, environment, log, rail_length_m, inclination_deg=90.0, heading_deg=0.0, drag_table=None))]
+#[pyo3(signature = (rocket, environment, log, rail_length_m, inclination_deg=90.0, heading_deg=0.0, drag_table=None, *, mach=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn fit_drag<'py>(
     py: Python<'py>,
@@ -150,18 +158,36 @@ pub fn fit_drag<'py>(
     inclination_deg: f64,
     heading_deg: f64,
     drag_table: Option<PyRef<'_, PyDragTable>>,
+    mach: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let failure = Failure::default();
     let drag = drag_override(&rocket, drag_table, None, &failure)?;
     let options = FlightOptions { inclination_deg, heading_deg, drag, ..FlightOptions::default() };
     let (site, wind_failure) = environment.for_one_flight(py)?;
     let (airframe, log) = (rocket.inner(), log.inner());
+    let d = PyDict::new(py);
+    if mach {
+        let result = py.allow_threads(|| fit_drag_mach(airframe, &site, rail_length_m, &options, log));
+        if let Some(error) = Failure::take_first(std::iter::once(&failure).chain(wind_failure.as_ref())) {
+            return Err(error);
+        }
+        let fit = result.py()?;
+        d.set_item("reference_mach", fit.reference_mach)?;
+        d.set_item("scale", fit.scale)?;
+        d.set_item("scale_sd", fit.scale_sd)?;
+        d.set_item("slope_per_mach", fit.slope_per_mach)?;
+        d.set_item("slope_sd", fit.slope_sd)?;
+        d.set_item("correlation", fit.correlation)?;
+        d.set_item("mach_range", (fit.mach_range[0], fit.mach_range[1]))?;
+        d.set_item("flights", fit.flights)?;
+        d.set_item("comparison", comparison_dict(py, &fit.comparison)?)?;
+        return Ok(d);
+    }
     let result = py.allow_threads(|| fit_drag_to_log(airframe, &site, rail_length_m, &options, log));
     if let Some(error) = Failure::take_first(std::iter::once(&failure).chain(wind_failure.as_ref())) {
         return Err(error);
     }
     let fit = result.py()?;
-    let d = PyDict::new(py);
     d.set_item("scale", fit.scale)?;
     d.set_item("scale_sd", fit.scale_sd)?;
     d.set_item("flights", fit.flights)?;

@@ -14,6 +14,7 @@ mod errors;
 mod exports;
 mod flight;
 mod flight_log;
+mod hybrid_parts;
 mod json_value;
 mod materials;
 mod monte_carlo;

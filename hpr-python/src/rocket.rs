@@ -226,8 +226,10 @@ impl PyRocket {
         Ok(())
     }
 
-    /// A set of trapezoidal fins on the tube before them. The lengths have no default and
-    /// are given by name, so two can't swap unseen.
+    /// A set of trapezoidal fins on the tube (or transition) before them. The lengths have no
+    /// default and are given by name, so two can't swap unseen. Fins on a transition (a
+    /// boattail) stand on its radius at their middle, their root taken as along a cylinder of
+    /// that radius.
     ///
     /// Args:
     ///     count: how many fins, spaced evenly round the tube.
@@ -277,6 +279,58 @@ impl PyRocket {
             name,
         };
         self.inner.add_fins(count, options).py()?;
+        Ok(())
+    }
+
+    /// A set of free-form fins on the tube (or transition) before them, each fin's outline
+    /// given by its points, as a fin drawn on graph paper.
+    ///
+    /// Args:
+    ///     count: how many fins, spaced evenly round the tube.
+    ///     points_m: the outline's ``(x, y)`` points, m: ``x`` aft along the body from the
+    ///         root's leading edge, ``y`` out from the body; from the root's leading edge
+    ///         ``(0, 0)`` round to its trailing edge ``(c, 0)``, at least three, every ``y``
+    ///         zero or more (the root chord closes the outline).
+    ///     thickness_m: the fins' thickness, m.
+    ///     material: a material id of ``hpr.materials()`` (``"birch_plywood"`` by default).
+    ///     cross_section: ``"square"`` (the default), ``"rounded"`` or ``"airfoil"``.
+    ///     cant_deg: the fins' cant, degrees (0 by default).
+    ///     position: ``"top"``, ``"middle"``, ``"bottom"`` (the default) or ``"after"`` the
+    ///         tube, then ``offset_m`` aft of that.
+    ///     offset_m: how far aft of the position, m (negative is forward).
+    ///     name: the part's name (``"fins"`` by default).
+    ///
+    /// Raises:
+    ///     HprError: fewer than three points, an outline that does not start and end on the
+    ///         root, a ``y`` below zero, or a fin as thick as its root.
+    #[pyo3(signature = (count, *, points_m, thickness_m, material="birch_plywood", cross_section="square", cant_deg=0.0, position="bottom", offset_m=0.0, name=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn add_free_form_fins(
+        &mut self,
+        count: i64,
+        points_m: Vec<[f64; 2]>,
+        thickness_m: f64,
+        material: &str,
+        cross_section: &str,
+        cant_deg: f64,
+        position: &str,
+        offset_m: f64,
+        name: Option<String>,
+    ) -> PyResult<()> {
+        let count = u32::try_from(count)
+            .map_err(|_| HprError::invalid(format!("a fin set needs at least one fin, got {count}")))
+            .py()?;
+        let options = FinOptions {
+            thickness_m,
+            material: material.to_owned(),
+            cross_section: choice::<CrossSection>(cross_section)?,
+            cant_deg,
+            position: choice::<Position>(position)?,
+            offset_m,
+            name,
+            ..FinOptions::default()
+        };
+        self.inner.add_free_form_fins(count, points_m, options).py()?;
         Ok(())
     }
 
@@ -519,6 +573,48 @@ impl PyRocket {
             released_by: released_by.map(|number| index("a parachute's released_by", number)).transpose()?,
         };
         self.inner.add_parachute(name, options).py()
+    }
+
+    /// Overrides the structure's (the rocket without its motors) mass, centre of gravity and
+    /// inertia, as a team that weighed and swung its rocket knows them (RocketPy's ``mass``,
+    /// ``center_of_mass_without_motor`` and ``inertia``). Each figure left out is worked out
+    /// from the parts; a mass alone scales the worked-out inertia with it. Each call replaces
+    /// the overrides before it; ``set_overrides()`` clears them.
+    ///
+    /// Args:
+    ///     mass_kg: the structure's mass, kg.
+    ///     cg_m: its centre of gravity aft of the nose tip, m.
+    ///     inertia_axial_kg_m2: its inertia about the body's axis, kg·m².
+    ///     inertia_transverse_kg_m2: about a transverse axis through its centre of gravity,
+    ///         kg·m².
+    ///
+    /// Raises:
+    ///     HprError: a mass or inertia that is not above zero, or a centre that is not finite.
+    #[pyo3(signature = (*, mass_kg=None, cg_m=None, inertia_axial_kg_m2=None, inertia_transverse_kg_m2=None))]
+    fn set_overrides(
+        &mut self,
+        mass_kg: Option<f64>,
+        cg_m: Option<f64>,
+        inertia_axial_kg_m2: Option<f64>,
+        inertia_transverse_kg_m2: Option<f64>,
+    ) -> PyResult<()> {
+        let overrides =
+            hpr_engine::rocket::RocketOverrides { mass_kg, cg_m, inertia_axial_kg_m2, inertia_transverse_kg_m2 };
+        self.inner.set_overrides(overrides).py()
+    }
+
+    /// The structure's overrides: a dictionary of ``mass_kg``, ``cg_m``,
+    /// ``inertia_axial_kg_m2`` and ``inertia_transverse_kg_m2``, each None when worked out
+    /// from the parts.
+    #[getter]
+    fn overrides<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let o = self.inner.overrides();
+        let d = PyDict::new(py);
+        d.set_item("mass_kg", o.mass_kg)?;
+        d.set_item("cg_m", o.cg_m)?;
+        d.set_item("inertia_axial_kg_m2", o.inertia_axial_kg_m2)?;
+        d.set_item("inertia_transverse_kg_m2", o.inertia_transverse_kg_m2)?;
+        Ok(d)
     }
 
     /// The mass, centre of gravity and inertia at a time since launch (motors light at 0 s): a

@@ -95,3 +95,13 @@ def test_rocketpys_calisto_curves_shared_data():
     first_off = [float(x) for x in (calisto / "powerOffDragCurve.csv").read_text().split()[0].split(",")]
     assert table.cd0(first_off[0]) == first_off[1]
     assert os.path.exists(calisto / "powerOnDragCurve.csv")
+
+
+def test_a_file_whose_mach_rows_repeat_or_go_back_is_refused_with_how_to_mend_it_or_read_in_any_order(tmp_path):
+    path = tmp_path / "drag.csv"
+    path.write_text("mach,cd\n0.0,0.50\n0.5,0.40\n0.5,0.44\n0.3,0.45\n0.9,0.60\n")
+    with pytest.raises(hpr.HprError, match=r"line 4: mach must increase from row to row, got 0.5 after 0.5 on line 3; sort the rows"):
+        hpr.DragTable.from_csv(path)
+    table = hpr.DragTable.from_csv(path, any_order=True)
+    # Sorted, the two rows at Mach 0.5 averaged into one.
+    assert table.power_off == [(0.0, 0.5), (0.3, 0.45), (0.5, pytest.approx(0.42, rel=1e-12)), (0.9, 0.6)]

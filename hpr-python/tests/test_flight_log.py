@@ -89,3 +89,23 @@ def test_shared_data_bella_luis_log_is_compared_and_fitted():
     # own drag is what the log wants, to a few percent.
     assert fit["scale"] == pytest.approx(1.0, abs=0.05)
     assert fit["comparison"]["altitude_rms_m"] <= c["altitude_rms_m"] + 1e-9
+
+
+def test_fit_drag_with_mach_finds_a_drag_that_grows_with_the_mach_number(tmp_path):
+    # The log's drag was hpr's own times 0.9 + 0.5 M: the fit finds both numbers.
+    rocket, site = first_rocket(), calm_site()
+    truth = hpr.Flight(
+        rocket, site, 1.8, interval_s=0.05, drag=lambda mach, thrusting: (0.9 + 0.5 * mach) * rocket.cd0(mach, thrusting)
+    )
+    log = hpr.FlightLog.from_csv(write_log(tmp_path / "log.csv", truth), "Time (s)", "Altitude (Ft-AGL)", "ft")
+    fit = hpr.fit_drag(rocket, site, log, 1.8, mach=True)
+    # rocket.cd0 is at sea level's Reynolds number, the flight's own at the air's: a little off.
+    at_zero = fit["scale"] - fit["slope_per_mach"] * fit["reference_mach"]
+    assert at_zero == pytest.approx(0.9, abs=0.03)
+    assert fit["slope_per_mach"] == pytest.approx(0.5, abs=0.1)
+    assert 0 < fit["scale_sd"] < 0.05 and 0 < fit["slope_sd"] < 0.2
+    assert abs(fit["correlation"]) < 1e-6  # given where the scale is best known
+    low, high = fit["mach_range"]
+    assert low < 0.05 and high == pytest.approx(truth.max_mach, rel=0.05)
+    plain = hpr.fit_drag(rocket, site, log, 1.8)
+    assert fit["comparison"]["altitude_rms_m"] < plain["comparison"]["altitude_rms_m"]

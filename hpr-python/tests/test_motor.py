@@ -171,3 +171,35 @@ def test_from_thrust_curve_refuses_bad_arrays_and_says_why():
         )
     with pytest.raises(TypeError):
         hpr.Motor.from_thrust_curve([0.1, 1.0], [10.0, 0.0], 0.01, 0.02, 0.024, 0.07)
+
+
+def test_from_thrust_file_reads_an_eng_with_no_header_and_a_two_column_csv(tmp_path):
+    bare = tmp_path / "bare.eng"
+    bare.write_text("\ufeff0 0\n0.1 12\n0.9 8\n1.0 0\n")
+    csv = tmp_path / "static_fire.csv"
+    csv.write_text("time,thrust\n0.1,12\n0.9,8\n1.0,0\n")
+    size = {"propellant_kg": 0.01, "dry_kg": 0.02, "diameter_m": 0.024, "length_m": 0.07}
+    for path in [bare, csv]:
+        motor = hpr.Motor.from_thrust_file(path, delay_s=3.0, **size)
+        assert motor.total_impulse_ns == pytest.approx(9.0, rel=1e-12)
+        assert motor.total_mass_kg == pytest.approx(0.03, rel=1e-12)
+        assert motor.designation == path.stem
+    assert hpr.Motor.from_thrust_file(csv, designation="X10", **size).designation == "X10"
+    csv.write_text("time,thrust\n0.1,12\n0.9;8\nnot a point\n")
+    with pytest.raises(hpr.HprError, match="line 3: expected a time and a thrust, found `0.9`"):
+        hpr.Motor.from_thrust_file(csv, **size)
+
+
+def test_rocketpys_motor_files_read_as_they_are_shared_data():
+    from conftest import shared_data
+
+    m1101 = shared_data("rocketpy/data/motors/cesaroni/Cesaroni_M1101.eng")
+    with pytest.raises(hpr.HprError):
+        hpr.Motor.from_file(m1101)  # no header: no masses to read
+    motor = hpr.Motor.from_thrust_file(m1101, propellant_kg=3.0, dry_kg=2.0, diameter_m=0.075, length_m=0.757)
+    assert motor.designation == "Cesaroni_M1101"
+    assert motor.impulse_class == "M"
+    keron = shared_data("rocketpy/data/motors/projeto-jupiter/keron_thrust_curve.csv")
+    motor = hpr.Motor.from_thrust_file(keron, propellant_kg=2.0, dry_kg=1.0, diameter_m=0.075, length_m=0.6)
+    times, thrusts = motor.thrust_curve()
+    assert (times[1], thrusts[1]) == (0.022, 4.24)

@@ -47,6 +47,8 @@ class DragTable:
         power_off: _Path,
         power_on: _Path | None = None,
         reference_diameter_m: float | None = None,
+        *,
+        any_order: bool = False,
     ) -> DragTable: ...
     def cd0(self, mach: float, thrusting: bool = False) -> float: ...
     @property
@@ -84,6 +86,40 @@ class Motor:
         delay_s: float | None = None,
         nozzle_exit_diameter_m: float | None = None,
     ) -> Motor: ...
+    @staticmethod
+    def from_thrust_file(
+        path: _Path,
+        *,
+        propellant_kg: float,
+        dry_kg: float,
+        diameter_m: float,
+        length_m: float,
+        designation: str | None = None,
+        manufacturer: str = "",
+        delay_s: float | None = None,
+        nozzle_exit_diameter_m: float | None = None,
+    ) -> Motor: ...
+    @staticmethod
+    def hybrid(
+        times_s: Sequence[float] | numpy.typing.NDArray[numpy.float64],
+        thrust_n: Sequence[float] | numpy.typing.NDArray[numpy.float64],
+        *,
+        diameter_m: float,
+        length_m: float,
+        dry_kg: float,
+        dry_cg_m: float,
+        dry_inertia_axial_kg_m2: float = 0.0,
+        dry_inertia_transverse_kg_m2: float = 0.0,
+        tanks: Sequence[Mapping[str, Any]] = ...,
+        grains: Sequence[Mapping[str, float]] = ...,
+        designation: str = "custom",
+        manufacturer: str = "",
+        delay_s: float | None = None,
+        nozzle_exit_diameter_m: float | None = None,
+    ) -> Motor: ...
+    @property
+    def model(self) -> str: ...
+    def state(self, time_s: float) -> dict[str, float]: ...
     @property
     def nozzle_exit_diameter_m(self) -> float | None: ...
     def with_delay(self, delay_s: float | None) -> Motor: ...
@@ -225,6 +261,19 @@ class Rocket:
         offset_m: float = 0.0,
         name: str | None = None,
     ) -> None: ...
+    def add_free_form_fins(
+        self,
+        count: int,
+        *,
+        points_m: Sequence[tuple[float, float]] | Sequence[Sequence[float]] | numpy.typing.NDArray[numpy.float64],
+        thickness_m: float,
+        material: str = "birch_plywood",
+        cross_section: str = "square",
+        cant_deg: float = 0.0,
+        position: str = "bottom",
+        offset_m: float = 0.0,
+        name: str | None = None,
+    ) -> None: ...
     def add_motor_tube(
         self,
         length_m: float,
@@ -285,6 +334,16 @@ class Rocket:
         lag_s: float = 0.0,
         released_by: int | None = None,
     ) -> int: ...
+    def set_overrides(
+        self,
+        *,
+        mass_kg: float | None = None,
+        cg_m: float | None = None,
+        inertia_axial_kg_m2: float | None = None,
+        inertia_transverse_kg_m2: float | None = None,
+    ) -> None: ...
+    @property
+    def overrides(self) -> dict[str, float | None]: ...
     def mass_properties(self, time_s: float = 0.0) -> dict[str, float]: ...
     def static_margin_cal(self, time_s: float = 0.0, mach: float = 0.3) -> float: ...
     def margin(self, time_s: float = 0.0, mach: float = 0.3) -> dict[str, float]: ...
@@ -400,6 +459,8 @@ def fit_drag(
     inclination_deg: float = 90.0,
     heading_deg: float = 0.0,
     drag_table: DragTable | None = None,
+    *,
+    mach: bool = False,
 ) -> dict[str, Any]: ...
 
 @final

@@ -78,3 +78,33 @@ fn a_log_of_its_own_flight_asks_for_no_mach_dependent_correction() {
     assert!(text.contains("over Mach 0.0"), "{text}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Bella Lui's own flight computer's log (RocketPy's data), compared and fitted as a user would:
+/// hpr's own drag in the standard atmosphere is what the log wants, to a few percent, and a
+/// flight reaching only Mach 0.25 pins the drag where it flew but hardly its Mach dependence.
+#[test]
+fn bella_luis_real_log_is_compared_and_fitted_shared_data() {
+    let Some(log) = hpr_testing::shared_data("rocketpy/data/rockets/EPFL_Bella_Lui/bella_lui_flight_data_filtered.csv")
+    else {
+        return;
+    };
+    let design = concat!(env!("CARGO_MANIFEST_DIR"), "/../validation/real-flights/bella-lui.hpr");
+    let columns = ["--time-column", "time aprox (s)", "--altitude-column", "z (m)", "--fit", "--fit-mach"];
+    let mut args = vec!["compare", design, log.to_str().unwrap()];
+    args.extend(columns);
+    let out = hpr(&args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("log 459.0 m"), "{text}");
+    let after = |label: &str| -> Vec<f64> {
+        let rest = text.split(label).nth(1).unwrap();
+        rest.split([' ', '×', '(', ')']).filter_map(|w| w.parse().ok()).take(5).collect()
+    };
+    let single = after("drag fitted to the log: ");
+    assert!((single[0] - 1.0).abs() < 0.05 && single[1] < 0.05, "{text}");
+    let with_mach = after("drag fitted to the log with Mach: (");
+    // The scale where the log pins it agrees with the single one within their uncertainties;
+    // the slope's uncertainty is many times the scale's.
+    assert!((with_mach[0] - single[0]).abs() < 2.0 * single[1].max(with_mach[1]), "{text}");
+    assert!(with_mach[3] > 10.0 * with_mach[1], "{text}");
+}

@@ -9,6 +9,7 @@
 
 pub mod altimeter;
 pub mod evidence;
+pub mod hybrid;
 pub mod log;
 pub mod motor;
 pub mod report;

@@ -240,13 +240,77 @@ fn a_tube_of_no_wall_holds_a_part_as_wide_as_it_and_a_wall_as_thick_as_the_radiu
 }
 
 #[test]
-fn a_motor_wider_than_the_body_is_refused_for_not_fitting() {
-    // A 29 mm motor in a body tube of 24 mm: the mount is not widened through the body's wall.
+fn a_motor_wider_than_the_whole_rocket_is_refused_for_not_fitting() {
+    // A 29 mm motor in a rocket of 24 mm: the mount is not widened through the body's wall, and
+    // no design file's leniency flies a motor wider than the rocket.
     let xml = String::from_utf8(design("", FINS))
         .unwrap()
         .replace("<aftradius>0.03</aftradius>", "<aftradius>0.012</aftradius>")
         .replace("<outerradius>0.0155</outerradius>", "<outerradius>0.01</outerradius>");
     let document = read_ork_bytes(xml.as_bytes(), "t.ork").unwrap();
     let error = rocket_from_ork(&document, &OrkFlightOptions::default()).unwrap_err().to_string();
-    assert!(error.contains("must fit its motor tube's bore of 0.0184 m, got a diameter of 0.029 m"), "{error}");
+    assert!(
+        error.contains("must be no wider than the rocket's widest body of 0.024 m, got a diameter of 0.029 m"),
+        "{error}"
+    );
+}
+
+#[test]
+fn a_motor_wider_than_its_body_tube_flies_as_openrocket_flies_it_with_a_note() {
+    // A 29 mm motor in a 24 mm tube behind a 60 mm nose: OpenRocket flies it without a check.
+    let xml = String::from_utf8(design("", FINS))
+        .unwrap()
+        .replace(
+            "<length>0.8</length><thickness>0.0015</thickness><radius>auto</radius>",
+            "<length>0.8</length><thickness>0.0015</thickness><radius>0.012</radius>",
+        )
+        .replace("<outerradius>0.0155</outerradius>", "<outerradius>0.01</outerradius>");
+    let flown = fly(xml.as_bytes());
+    assert!(
+        has_note(&flown, "is wider than the bore of the body tube it sits in (0.0210 m); flown as it is, as OpenRocket flies it without checking the fit"),
+        "{:?}",
+        flown.rocket.notes()
+    );
+    assert!(flown.rocket.design().unchecked.motor_fit);
+    assert!(!flown.rocket.design().unchecked.placement);
+    // The same design written by hand, with the check, is refused.
+    let mut checked = flown.rocket.design().clone();
+    checked.unchecked = Default::default();
+    let error = hpr_engine::rocket::Rocket::from_design(checked).unwrap_err().to_string();
+    assert!(error.contains("must fit its motor tube's bore"), "{error}");
+}
+
+/// A mass of 0.1 kg placed `offset_m` behind the aft end of the design's last tube.
+fn mass_behind(offset_m: f64) -> String {
+    format!(
+        r#"<masscomponent><name>Eyebolt</name><axialoffset method="bottom">{offset_m}</axialoffset><packedlength>0.02</packedlength><packedradius>0.005</packedradius><mass>0.1</mass></masscomponent>"#
+    )
+}
+
+#[test]
+fn a_mass_well_past_the_aft_end_flies_where_the_file_puts_it_with_a_note() {
+    // The rocket runs 1.0 m; a mass 0.5 m behind its end (a misplaced eyebolt, as real files
+    // have) moves the CG aft as OpenRocket's sum has it.
+    let near = fly(&design("", &format!("{FINS}{}", mass_behind(0.0))));
+    let far = fly(&design("", &format!("{FINS}{}", mass_behind(0.5))));
+    assert!(!near.rocket.design().unchecked.placement);
+    assert!(far.rocket.design().unchecked.placement);
+    assert!(
+        has_note(&far, "the mass `Eyebolt` lies from 1.480 to 1.500 m aft of the nose tip, on a rocket 1.000 m long: flown there, as OpenRocket flies it without checking"),
+        "{:?}",
+        far.rocket.notes()
+    );
+    let cg = |d: &OrkFlightDesign| d.rocket.structure_mass().cg_m;
+    let total = mass_kg(&far);
+    assert!((cg(&far) - cg(&near) - 0.1 * 0.5 / total).abs() < 1e-9, "{} {}", cg(&far), cg(&near));
+}
+
+#[test]
+fn a_mass_a_rocket_length_past_the_aft_end_is_on_no_rocket() {
+    let document = read_ork_bytes(&design("", &format!("{FINS}{}", mass_behind(1.5))), "t.ork").unwrap();
+    let error = rocket_from_ork(&document, &OrkFlightOptions::default()).unwrap_err().to_string();
+    assert!(
+        error.contains("the mass `Eyebolt` must be on the rocket, which runs 1.000 m from the nose tip, got it from 2.480 to 2.500 m"),
+        "{error}"
+    );
 }

@@ -253,7 +253,17 @@ fn place_motors(design: &Design, layout: &Layout) -> Result<Vec<CompiledMotor>> 
                     "motor {k} must be in a motor tube, got an inner tube that is not a motor mount"
                 )));
             };
-            if motor.diameter_m() / 2.0 > tube.inner_radius_m + 1e-4 {
+            // A motor wider than its bore is let through only from a file whose program flies it
+            // (the design's `unchecked.motor_fit`), and never one wider than the rocket.
+            if design.unchecked.motor_fit && motor.diameter_m() / 2.0 > layout.max_radius_m + 1e-4 {
+                return Err(HprError::invalid(format!(
+                    "motor {k} ({}) must be no wider than the rocket's widest body of {} m, got a diameter of {} m",
+                    motor.designation(),
+                    2.0 * layout.max_radius_m,
+                    motor.diameter_m()
+                )));
+            }
+            if !design.unchecked.motor_fit && motor.diameter_m() / 2.0 > tube.inner_radius_m + 1e-4 {
                 return Err(HprError::invalid(format!(
                     "motor {k} ({}) must fit its motor tube's bore of {} m, got a diameter of {} m",
                     motor.designation(),

@@ -75,6 +75,34 @@ pub struct Design {
     /// The stages, top first (none: the rocket is one stage).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub stages: Vec<Stage>,
+    /// What the program that wrote the design file flies without checking, which hpr then flies
+    /// too (set only by a reader, which notes each part it lets through).
+    #[serde(default, skip_serializing_if = "Unchecked::is_none")]
+    pub unchecked: Unchecked,
+}
+
+/// Checks a design file's own program does not make, and that hpr leaves out for a design read
+/// from such a file. OpenRocket flies a motor wider than the bore of its mount and a mass placed
+/// well past the end of the rocket (its component model only sums them), and stores its
+/// simulations of them; hpr flies them the same so that its results can be compared. A design
+/// written by hand has both checks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Unchecked {
+    /// A motor may be wider than its mount's bore, up to the rocket's widest body.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub motor_fit: bool,
+    /// A part other than a body part may lie up to the rocket's own length ahead of the nose tip
+    /// or past the aft end, not only a tenth of it.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub placement: bool,
+}
+
+impl Unchecked {
+    /// Every check made.
+    pub fn is_none(&self) -> bool {
+        *self == Self::default()
+    }
 }
 
 fn yes() -> bool {
@@ -94,6 +122,7 @@ impl PartialEq for Design {
             && self.configuration == other.configuration
             && self.notes == other.notes
             && self.stages == other.stages
+            && self.unchecked == other.unchecked
             && chutes(self) == chutes(other)
     }
 }

@@ -62,8 +62,43 @@ pub enum Piece {
 }
 
 impl Layout {
-    /// Places every part of `design`, flown as `piece`.
+    /// Places every part of `design`, flown as `piece`, and checks each lies on the rocket.
     pub fn new(design: &Design, piece: Piece) -> Result<Self> {
+        let layout = Self::placed(design, piece)?;
+        let fraction = if design.unchecked.placement { UNCHECKED_OUTSIDE_FRACTION } else { OUTSIDE_FRACTION };
+        if let Some(&(i, front_m, aft_m)) = layout.outside(design, piece, fraction).first() {
+            return Err(HprError::invalid(format!(
+                "the {} must be on the rocket, which runs {:.3} m from the nose tip, got it from {front_m:.3} to {aft_m:.3} m",
+                label(&design.components[i], i),
+                layout.length_m
+            )));
+        }
+        Ok(layout)
+    }
+
+    /// The parts (index, front and aft end, m) lying `fraction` of the rocket's length or more
+    /// ahead of its nose tip or behind its aft end. A part may overhang its body part or even lie
+    /// just past the rocket's end (OpenRocket flies both, and real designs hold rings a few
+    /// millimetres past the aft end), but one a tenth of the rocket's length or more outside is
+    /// on no rocket. A staged flight's bodies are parts of a rocket checked whole, and a
+    /// bulkhead of one stage may sit in the coupler of the next.
+    fn outside(&self, design: &Design, piece: Piece, fraction: f64) -> Vec<(usize, f64, f64)> {
+        if piece != Piece::Whole {
+            return Vec::new();
+        }
+        let slack_m = fraction * self.length_m;
+        design
+            .components
+            .iter()
+            .enumerate()
+            .filter(|(i, c)| self.beside[*i].is_none() && !c.kind.is_body())
+            .map(|(i, _)| (i, self.extents_m[i].0, self.extents_m[i].1))
+            .filter(|&(_, front_m, aft_m)| aft_m < -slack_m || front_m > self.length_m + slack_m)
+            .collect()
+    }
+
+    /// Places every part of `design`, flown as `piece`.
+    fn placed(design: &Design, piece: Piece) -> Result<Self> {
         let dropped = piece == Piece::Dropped;
         let radius = design.diameter_m / 2.0;
         let n = design.components.len();
@@ -233,25 +268,6 @@ impl Layout {
                 inner_radius[i] = inner_radius[parent];
             }
         }
-        // A part may overhang its body part or even lie just past the rocket's end (OpenRocket
-        // flies both, and real designs hold rings a few millimetres past the aft end), but one
-        // a tenth of the rocket's length or more ahead of the nose tip or behind the aft end is
-        // on no rocket. A staged flight's bodies are parts of a rocket checked whole, and a
-        // bulkhead of one stage may sit in the coupler of the next.
-        let slack_m = OUTSIDE_FRACTION * cursor;
-        for (i, c) in design.components.iter().enumerate() {
-            let (front_m, aft_m) = extents[i];
-            if piece == Piece::Whole
-                && beside[i].is_none()
-                && !c.kind.is_body()
-                && (aft_m < -slack_m || front_m > cursor + slack_m)
-            {
-                return Err(HprError::invalid(format!(
-                    "the {} must be on the rocket, which runs {cursor:.3} m from the nose tip, got it from {front_m:.3} to {aft_m:.3} m",
-                    label(c, i)
-                )));
-            }
-        }
         Ok(Self {
             extents_m: extents,
             sections,
@@ -285,6 +301,28 @@ fn starts_stage(design: &Design, i: usize) -> bool {
 
 /// How far outside the rocket a part may lie, as a fraction of the rocket's length.
 const OUTSIDE_FRACTION: f64 = 0.1;
+
+/// How far outside it a part may lie when the design file's program does not check
+/// ([`crate::rocket::Unchecked::placement`]): a part a whole rocket's length away is not a
+/// misplaced part of this rocket.
+const UNCHECKED_OUTSIDE_FRACTION: f64 = 1.0;
+
+/// The parts of `design` placed outside the rocket by more than hpr's own check allows, each as
+/// its label and its place (what [`crate::rocket::Unchecked::placement`] lets a reader fly).
+pub fn parts_off_the_rocket(design: &Design) -> Result<Vec<String>> {
+    let layout = Layout::placed(design, Piece::Whole)?;
+    Ok(layout
+        .outside(design, Piece::Whole, OUTSIDE_FRACTION)
+        .into_iter()
+        .map(|(i, front_m, aft_m)| {
+            format!(
+                "the {} lies from {front_m:.3} to {aft_m:.3} m aft of the nose tip, on a rocket {:.3} m long",
+                label(&design.components[i], i),
+                layout.length_m
+            )
+        })
+        .collect())
+}
 
 fn check_wall(name: &str, wall_m: Option<f64>, radius_m: f64) -> Result<()> {
     if let Some(wall) = wall_m {

@@ -49,9 +49,10 @@ pub use component::{
     Nose, Overrides, PartMaterial, Placement, Planform, Position, RailButton, Ring, Shoulder, Transition, TubeFinSet,
     REGULAR_PAINT_ROUGHNESS_M,
 };
-pub use design::{Design, MountedMotor, RocketOverrides};
+pub use design::{Design, MountedMotor, RocketOverrides, Unchecked};
 pub use dispersed::DispersedParts;
 pub use hpr_models::normalise_choice;
+pub use layout::parts_off_the_rocket;
 pub use outline::PlacedMotor;
 pub use shape::{NoseShape, Profile};
 pub use stability::Margin;
@@ -94,6 +95,7 @@ impl Rocket {
             configuration: None,
             notes: Vec::new(),
             stages: Vec::new(),
+            unchecked: Default::default(),
         })
     }
 

@@ -529,6 +529,7 @@ impl Rocket {
             configuration: design.configuration.clone(),
             notes: Vec::new(),
             stages: body_stages,
+            unchecked: design.unchecked,
         };
         let build = |design: Design| {
             if stages.start == 0 {

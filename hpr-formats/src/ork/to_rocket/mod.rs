@@ -374,6 +374,7 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
             configuration: label.clone(),
             notes: Vec::new(),
             stages: Vec::new(),
+            unchecked: Default::default(),
         },
         notes,
         mounts: Vec::new(),
@@ -404,6 +405,15 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
     let mut design = builder.design;
     design.notes = builder.notes;
     design.stages = stage_plan;
+    // OpenRocket sums a mass wherever the file puts it, even well past the rocket's end; hpr
+    // flies it there too, noted (a design that cannot be laid out is refused just below).
+    let off_the_rocket = r::parts_off_the_rocket(&design).unwrap_or_default();
+    if !off_the_rocket.is_empty() {
+        design.unchecked.placement = true;
+        for part in off_the_rocket {
+            design.notes.push(format!("{part}: flown there, as OpenRocket flies it without checking"));
+        }
+    }
     let rocket = Rocket::from_design(design).map_err(|error| match error {
         HprError::InvalidInput(message) => HprError::InvalidInput(context(message)),
         other => other,

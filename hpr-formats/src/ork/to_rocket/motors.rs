@@ -147,14 +147,16 @@ pub(super) fn widen_for(builder: &mut Builder<'_>, index: usize, motor: &Motor, 
     let old_bore = 2.0 * tube.inner_radius_m;
     if let Some(room_m) = room_m.filter(|room| radius + wall.max(1e-6) > *room) {
         if radius >= room_m {
-            // The motor is wider than the body's bore: the mount is left as the file has it.
+            // The motor is wider than the body's bore: the mount is left as the file has it, and
+            // the motor flies in it as OpenRocket flies it, unchecked (up to the rocket's width).
             let note = format!(
-                "{}: the motor's diameter of {:.4} m is wider than the bore of the body tube it sits in ({:.4} m)",
+                "{}: the motor's diameter of {:.4} m is wider than the bore of the body tube it sits in ({:.4} m); flown as it is, as OpenRocket flies it without checking the fit",
                 where_(component),
                 motor.diameter_m(),
                 2.0 * room_m
             );
             builder.note(note);
+            builder.design.unchecked.motor_fit = true;
             return;
         }
         tube.outer_radius_m = room_m;

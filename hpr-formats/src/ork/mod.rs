@@ -27,6 +27,7 @@ mod read_simulations;
 mod recovery;
 mod stages;
 mod stored_motor;
+mod stored_sum;
 mod to_rocket;
 mod values;
 mod xml_tree;

@@ -24,9 +24,10 @@
 //! Validity: the curve is OpenRocket's interpolation of the real one, sampled at its steps
 //! (about 0.01 s in the burn) and rounded to about 4 significant figures (OpenRocket reference §4.4),
 //! so a short spike between two steps is cut down and the impulse is that of the samples; the
-//! masses are OpenRocket's. Where several motors fly, the stored columns are their sum; they
-//! are split evenly, so only the same motor in every mount (a cluster, or several mounts of one
-//! motor) can be recovered.
+//! masses are OpenRocket's. Where several motors fly, the stored columns are their sum: the
+//! catalogue's motors among them are taken off (`stored_sum`), and the rest is split evenly, so
+//! only the same missing motor in every mount (a cluster, or several mounts of one motor) can be
+//! recovered.
 
 use std::sync::Arc;
 
@@ -36,6 +37,8 @@ use hpr_engine::rocket::{ComponentKind, Design, Rocket};
 use hpr_models::motor::{ThrustCurveMotor, ThrustCurveSpec};
 
 use super::document::{DataBranch, OrkComponent, OrkDocument, OrkMotor, OrkSimulation};
+pub(crate) use super::stored_sum::CatalogueShare;
+use super::stored_sum::Shares;
 
 /// What a refusal of a motor missing from the catalogue starts with (the conformance report
 /// counts these).
@@ -49,6 +52,7 @@ pub(crate) fn for_design(
     document: &OrkDocument,
     configuration_id: Option<&str>,
     unresolved: &[(usize, &OrkComponent, &OrkMotor)],
+    others: &Others<'_>,
 ) -> Result<Option<StoredThrustMotor>> {
     let Some(configuration_id) = configuration_id else { return Ok(None) };
     let missing: Vec<MissingMotor<'_>> = unresolved
@@ -61,7 +65,6 @@ pub(crate) fn for_design(
             MissingMotor { ork_motor, count }
         })
         .collect();
-    let catalogue_motors = design.motors.len();
     let narrowest_bore_m = unresolved
         .iter()
         .filter_map(|(index, _, _)| match design.components.get(*index).map(|component| &component.kind) {
@@ -71,14 +74,21 @@ pub(crate) fn for_design(
         .reduce(f64::min);
     // hpr's rocket without motors: the design as built, before its motors go in.
     let structure_mass_kg = || Rocket::from_design(design.clone()).map(|rocket| rocket.structure_mass().mass_kg);
-    motor_from_stored_simulation(
-        document,
-        configuration_id,
-        &missing,
-        catalogue_motors,
-        narrowest_bore_m,
-        &structure_mass_kg,
-    )
+    motor_from_stored_simulation(document, configuration_id, &missing, others, narrowest_bore_m, &structure_mass_kg)
+}
+
+/// The catalogue's motors flying beside the missing one, for splitting a stored sum
+/// ([`super::stored_sum`]).
+pub(crate) struct Others<'a> {
+    /// The catalogue's motors of the configuration.
+    pub catalogue: &'a [CatalogueShare],
+    /// The missing motor's ignition after launch if it lights at launch (`None`: later).
+    pub missing_launch_ignition_s: Option<f64>,
+    /// The stack's stages.
+    pub stages: usize,
+    /// Why the sum cannot be split whatever the file stores (motors beside the stack, the
+    /// missing motor lit at different events), if it cannot.
+    pub unsplittable: Option<String>,
 }
 
 /// The fall to zero thrust given to a stored curve that is cut off at burnout, s.
@@ -303,11 +313,47 @@ fn stored_masses(
     })
 }
 
+/// The missing motor's curve and masses where the stored columns sum it with the catalogue's
+/// motors in `shares` ([`super::stored_sum`]).
+fn split_sum(
+    branch: &DataBranch,
+    shares: &Shares,
+    simulation: &str,
+    catalogue_motors: usize,
+) -> Result<(Vec<[f64; 2]>, StoredMasses)> {
+    let (Some(time), Some(thrust)) = (branch.stored_column(TIME), branch.stored_column(THRUST)) else {
+        return Err(HprError::invalid(format!("stored simulation `{simulation}`: expected Time and Thrust columns")));
+    };
+    let points = shares.curve(branch, time, thrust);
+    if points.len() < 3 {
+        return Err(HprError::invalid(format!(
+            "stored simulation `{simulation}`: expected at least 2 rows of thrust above the catalogue motors' between {} and {} s, found {}",
+            shares.missing_ignition_s,
+            shares.missing_burnout_s,
+            points.len() - 1
+        )));
+    }
+    let masses = branch
+        .stored_column(MOTOR_MASS)
+        .and_then(|motor_mass| shares.masses(branch, time, motor_mass, &points))
+        .ok_or_else(|| {
+            HprError::invalid(format!(
+                "stored simulation `{simulation}`: expected a `Motor mass` column to take the catalogue motors' masses from, found none"
+            ))
+        })?;
+    let how = format!(
+        "its `Motor mass` column less the {catalogue_motors} catalogue motors' (the thrust less theirs too, its burn from {:.3} to {:.3} s after launch)",
+        shares.missing_ignition_s, shares.missing_burnout_s
+    );
+    Ok((points, StoredMasses { propellant_kg: masses.0, case_kg: masses.1, how }))
+}
+
 /// The motor of `missing` rebuilt from a stored simulation of configuration `configuration_id`.
 ///
 /// `Ok(None)` when the file stores no simulation of the configuration with a thrust column (the
-/// caller refuses the motor by name). Refused: motors of the catalogue in the same
-/// configuration, or different missing motors, since the stored thrust is their sum; rows that
+/// caller refuses the motor by name). Motors of the catalogue in the same configuration are
+/// taken off the stored sum where [`super::stored_sum`] can tell them apart. Refused: different
+/// missing motors, since the stored thrust is their sum, and a sum that cannot be split; rows that
 /// give no curve; a propellant mass not above zero, a case mass below zero (a case of nothing,
 /// as some motor files have, is given [`NO_CASE_KG`]). A motor wider than `narrowest_bore_m`,
 /// its mounts' narrowest bore, flies at that bore. `structure_mass_kg` is hpr's rocket without
@@ -316,7 +362,7 @@ pub(crate) fn motor_from_stored_simulation(
     document: &OrkDocument,
     configuration_id: &str,
     missing: &[MissingMotor<'_>],
-    catalogue_motors: usize,
+    others: &Others<'_>,
     narrowest_bore_m: Option<f64>,
     structure_mass_kg: &dyn Fn() -> Result<f64>,
 ) -> Result<Option<StoredThrustMotor>> {
@@ -332,21 +378,39 @@ pub(crate) fn motor_from_stored_simulation(
     };
     let names = distinct_names(missing);
     let listed = names.join(", ");
-    if names.len() > 1 || catalogue_motors > 0 {
-        let why = if names.len() > 1 {
-            format!("{} different motors", names.len())
-        } else {
-            format!("it and {catalogue_motors} motors of the catalogue")
-        };
-        return Err(HprError::NotFound(format!(
-            "{MISSING_MOTOR}, found {listed} not there; stored simulation `{}` holds the thrust of {why} summed, which hpr cannot split; fly another with --motor",
+    let catalogue_motors = others.catalogue.len();
+    let refuse = |why: String, detail: Option<String>| {
+        let detail = detail.map_or(String::new(), |d| format!(" ({d})"));
+        HprError::NotFound(format!(
+            "{MISSING_MOTOR}, found {listed} not there; stored simulation `{}` holds the thrust of {why} summed, which hpr cannot split{detail}; fly another with --motor",
             simulation.name
-        )));
+        ))
+    };
+    if names.len() > 1 {
+        return Err(refuse(format!("{} different motors", names.len()), None));
     }
+    let with_catalogue = format!("it and {catalogue_motors} motors of the catalogue");
+    if catalogue_motors > 0 {
+        if let Some(why) = &others.unsplittable {
+            return Err(refuse(with_catalogue, Some(why.clone())));
+        }
+    }
+    let shares = if catalogue_motors == 0 {
+        None
+    } else {
+        let shares = Shares::new(branch, others.catalogue, others.missing_launch_ignition_s, others.stages)
+            .map_err(|why| refuse(with_catalogue.clone(), Some(why)))?;
+        Some(shares)
+    };
     let count: u32 = missing.iter().map(|m| m.count.max(1)).sum();
     let n = f64::from(count);
-    let (all_points, burnout_row) = stored_thrust_curve(branch, &simulation.name)?;
-    let mut masses = stored_masses(branch, burnout_row, &simulation.name, structure_mass_kg)?;
+    let (all_points, mut masses) = match &shares {
+        None => {
+            let (all_points, burnout_row) = stored_thrust_curve(branch, &simulation.name)?;
+            (all_points, stored_masses(branch, burnout_row, &simulation.name, structure_mass_kg)?)
+        }
+        Some(shares) => split_sum(branch, shares, &simulation.name, catalogue_motors)?,
+    };
     let valid = |mass_kg: f64| mass_kg.is_finite() && mass_kg >= 0.0;
     if !(valid(masses.propellant_kg) && masses.propellant_kg > 0.0 && valid(masses.case_kg)) {
         return Err(HprError::invalid(format!(

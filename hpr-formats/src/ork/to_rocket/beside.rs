@@ -129,6 +129,7 @@ impl<'a> Builder<'a> {
             let key =
                 if component.kind == K::ParallelStage { group.stage_number } else { u32::MAX - plan.len() as u32 };
             self.stage_keys.push(key);
+            self.beside_stages += 1;
             if component.kind == K::PodSet {
                 self.note(format!(
                     "{}: {} pods with motors flown beside the stack, each {:.4} m off the axis; their thrust along the stack's axis",

@@ -114,6 +114,8 @@ struct Builder<'a> {
     /// For each of hpr's stages in order, the OpenRocket stage number its mounts and devices
     /// carry (empty for a rocket of one stage).
     stage_keys: Vec<u32>,
+    /// How many of those stages fly beside the stack.
+    beside_stages: usize,
     /// The inner tubes beside the parts being attached: (front m, aft end m, outer radius m),
     /// for a centering ring's automatic inner radius.
     sibling_tubes: Vec<(f64, f64, f64)>,
@@ -387,6 +389,7 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
             .collect(),
         side_groups: Vec::new(),
         stage_keys: Vec::new(),
+        beside_stages: 0,
         sibling_tubes: Vec::new(),
         solid_host: false,
     };

@@ -5,10 +5,11 @@ use std::sync::Arc;
 
 use hpr_api::{HprError, Result};
 use hpr_engine::motor::Motor;
-use hpr_engine::rocket::{ComponentKind as RKind, MountedMotor};
+use hpr_engine::rocket::{ComponentKind as RKind, IgnitionEvent, MountedMotor};
 
 use super::{where_, Builder, OrkFlightOptions};
 use crate::ork::document::{OrkComponent, OrkDocument};
+use crate::ork::stored_motor::{CatalogueShare, Others};
 
 /// Puts the configuration's motors in their mounts, each with its ignition: the motor given, else each
 /// from the catalogue, else (for motors the catalogue lacks) from a stored simulation's thrust.
@@ -74,12 +75,30 @@ pub(super) fn add_motors(
     let mut from_stored_thrust = Vec::new();
     if !missing.is_empty() {
         missing.dedup();
-        let recovered = crate::ork::stored_motor::for_design(&builder.design, document, config_id, &unresolved)
-            .map_err(|error| match error {
-                HprError::NotFound(message) => HprError::NotFound(context(message)),
-                HprError::InvalidInput(message) => HprError::InvalidInput(context(message)),
-                other => other,
-            })?;
+        let catalogue = catalogue_shares(builder);
+        let others = Others {
+            catalogue: &catalogue,
+            missing_launch_ignition_s: unresolved_ignitions
+                .first()
+                .filter(|ignition| ignition.event == IgnitionEvent::Launch)
+                .map(|ignition| ignition.delay_s),
+            stages: builder.stage_keys.len().max(1),
+            unsplittable: if builder.beside_stages > 0 {
+                Some("motors beside the stack".into())
+            } else if unresolved_ignitions.iter().any(|ignition| Some(ignition) != unresolved_ignitions.first()) {
+                Some("the missing motor lights at different events".into())
+            } else {
+                None
+            },
+        };
+        let recovered =
+            crate::ork::stored_motor::for_design(&builder.design, document, config_id, &unresolved, &others).map_err(
+                |error| match error {
+                    HprError::NotFound(message) => HprError::NotFound(context(message)),
+                    HprError::InvalidInput(message) => HprError::InvalidInput(context(message)),
+                    other => other,
+                },
+            )?;
         let Some(recovered) = recovered else {
             return Err(HprError::NotFound(context(format!(
                 "{}, found {} not there: {} ({}), and the file stores no simulation of this configuration with its thrust; fly another with --motor",
@@ -96,6 +115,9 @@ pub(super) fn add_motors(
         }
         builder.note(recovered.note);
         from_stored_thrust.push(recovered.name);
+        // In the order of their mounts, nose first, as the catalogue's alone are: a staged
+        // flight's stack flies its motors in the design's order.
+        builder.design.motors.sort_by_key(|mounted| mounted.mount);
     }
     if let Some(given) = &options.motor_override {
         let count = builder.design.motors.len();
@@ -127,8 +149,34 @@ pub(super) fn add_motors(
     Ok(from_stored_thrust)
 }
 
+/// The catalogue's motors put in so far, each with its count, its ignition if at launch and its
+/// stage's place in the stack.
+fn catalogue_shares(builder: &Builder<'_>) -> Vec<CatalogueShare> {
+    builder
+        .design
+        .motors
+        .iter()
+        .map(|mounted| {
+            let count = match builder.design.components.get(mounted.mount).map(|c| &c.kind) {
+                Some(RKind::InnerTube(tube)) => tube.motor_mount.as_ref().map_or(1, |m| m.cluster_count),
+                _ => 1,
+            };
+            let stage_number = builder.mounts.iter().find(|(index, _, _)| *index == mounted.mount).map(|m| m.2);
+            let stage = stage_number.and_then(|n| builder.stage_keys.iter().position(|k| *k == n)).unwrap_or(0);
+            CatalogueShare {
+                motor: mounted.motor.clone(),
+                count,
+                launch_ignition_s: (mounted.ignition.event == IgnitionEvent::Launch)
+                    .then_some(mounted.ignition.delay_s),
+                stage,
+            }
+        })
+        .collect()
+}
+
 /// OpenRocket flies a motor wider than its mount's bore; hpr's mass model will not, so the
-/// mount's bore is widened to the motor (and noted).
+/// mount's bore is widened to the motor (and noted). A motor wider than the body tube holding the
+/// mount flies in the mount as it is, the design's fit check left out (and noted).
 pub(super) fn widen_for(builder: &mut Builder<'_>, index: usize, motor: &Motor, component: &OrkComponent) {
     let radius = motor.diameter_m() / 2.0;
     // The room in the body tube holding the mount: the mount is widened no further, so a motor

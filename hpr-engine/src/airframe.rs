@@ -199,6 +199,10 @@ pub trait Airframe: Debug + Send + Sync {
     fn lifting_surfaces_at(&self, query: &AeroQuery, surfaces: &mut Vec<LiftingSurface>) -> Result<()> {
         self.aerodynamics(query, surfaces).map(|_| ())
     }
+    /// The body's cross-flow pitch damping, where it is flown ([`crate::aero::cross_flow`]).
+    fn cross_flow_damping(&self) -> Option<&crate::aero::cross_flow::CrossFlowDamping> {
+        None
+    }
     /// The highest Mach number the aerodynamics are trusted to; a flight past it raises the
     /// `beyond_validated_range` envelope flag. Infinite (no bound stated) by default.
     fn validated_mach_limit(&self) -> f64 {

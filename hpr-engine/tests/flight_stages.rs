@@ -323,3 +323,27 @@ fn with_booster_fins(count: u32, span_m: f64) -> Rocket {
     rocket.set_motor(example::h54(None).unwrap()).unwrap();
     rocket
 }
+
+#[test]
+fn a_dropped_stage_alone_flies_its_bodys_cross_flow_damping_against_its_turn() {
+    use hpr_api::Vector3;
+    use hpr_engine::airframe::Airframe;
+    let rocket = example::two_stage_rocket().unwrap();
+    assert!(rocket.cross_flow_damping().is_none());
+    let staging = rocket.staging().unwrap().unwrap();
+    assert!(staging.segments.iter().all(|segment| segment.rocket.cross_flow_damping().is_none()));
+    let booster = &staging.dropped[0].rocket;
+    let damping = booster.cross_flow_damping().unwrap();
+    // The booster is a tube: ∫ d |x − x_cg|³ dx = d (a⁴ + b⁴) / 4 with a and b its ends from the CG.
+    let cg_m = booster.mass_properties(30.0).unwrap().cg_m;
+    let (a, b) = (cg_m, booster.length_m() - cg_m);
+    let d = booster.reference_diameter_m();
+    let tube = d * (a.powi(4) + b.powi(4)) / 4.0;
+    assert!(
+        (damping.lever_integral_m5(cg_m) - tube).abs() < 1e-3 * tube,
+        "{} vs {tube}",
+        damping.lever_integral_m5(cg_m)
+    );
+    let moment = damping.moment(1.2, &Vector3::new(0.0, 10.0, 0.0), cg_m);
+    assert!(moment.y < 0.0 && moment.x == 0.0, "{moment:?}");
+}

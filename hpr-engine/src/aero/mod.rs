@@ -10,6 +10,7 @@
 //! drag. The flight flags a flight that goes past it.
 
 pub mod body;
+pub mod cross_flow;
 pub mod damping;
 pub mod drag;
 pub mod fin_geometry;

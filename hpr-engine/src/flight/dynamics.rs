@@ -16,7 +16,8 @@
 //!   can be set ([`JetDamping`]). Valid while the aerodynamics are (subsonic to low supersonic
 //!   Barrowman; α below ~10°).
 //! - **A dropped stage** (the book's Stages chapter): free flight as above with its own
-//!   aerodynamics while it flies nose first; once it tumbles (statically unstable and past the
+//!   aerodynamics while it flies nose first, plus its body's cross-flow drag against its turn
+//!   (Hoerner's cross-flow, [`crate::aero::cross_flow`]); once it tumbles (statically unstable and past the
 //!   tumbling angle, [`super::run`]) a point mass with the attitude frozen under OpenRocket's
 //!   tumbling drag area (Niskanen's technical documentation §3.5,
 //!   [`Dynamics::descent_acceleration`]) until a canopy of its own opens.
@@ -37,6 +38,7 @@ use super::integrator::StateVector;
 use super::model_cache::ModelCache;
 use super::state::{self, POSITION, QUATERNION, RATES, VELOCITY};
 use super::terminal_descent::{balancing_velocity, TERMINAL_NET_FRACTION};
+use crate::aero::cross_flow::CrossFlowDamping;
 use crate::airframe::{AeroQuery, Airframe, LiftingSurface, MassProperties};
 use crate::environment::Environment;
 use hpr_api::{AirState, Drag, DragContext, RecoveryContext, Result, Vector3, WindContext};
@@ -197,6 +199,7 @@ pub struct Dynamics<'a> {
     nozzle_m: f64,
     nozzle_radius_m: f64,
     surfaces: Vec<LiftingSurface>,
+    cross_flow: Option<&'a CrossFlowDamping>,
     jet_damping: JetDamping,
     moment_reference: MomentReference,
     dry_cg_m: f64,
@@ -267,6 +270,7 @@ impl<'a> Dynamics<'a> {
             nozzle_m,
             nozzle_radius_m,
             surfaces: Vec::with_capacity(16),
+            cross_flow: airframe.cross_flow_damping(),
             jet_damping,
             moment_reference,
             dry_cg_m: airframe.dry_cg_m(),
@@ -696,6 +700,9 @@ impl<'a> Dynamics<'a> {
             force += surface_force;
             let arm = Vector3::new(0.0, 0.0, moment_reference_m - surface.cp_m);
             moment += arm.cross(&surface_force);
+        }
+        if let Some(cross_flow) = self.cross_flow {
+            moment += cross_flow.moment(air.density_kg_m3, omega, mass.cg_m);
         }
         if airspeed > STILL_AIR_M_S {
             let roll_rate_term = omega.z * diameter / (2.0 * airspeed);

@@ -119,6 +119,10 @@ impl Airframe for Rocket {
         Rocket::staging(self)
     }
 
+    fn cross_flow_damping(&self) -> Option<&crate::aero::cross_flow::CrossFlowDamping> {
+        Some(&self.compiled.cross_flow).filter(|damping| **damping != Default::default())
+    }
+
     fn parachutes(&self) -> &[Parachute] {
         &self.design.parachutes
     }

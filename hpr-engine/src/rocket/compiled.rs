@@ -10,6 +10,7 @@ use super::design::{Design, MountedMotor};
 use super::layout::{label, Layout, Piece};
 use super::structure::structure_mass;
 use crate::aero::body::{BodyIntegrals, BodySection};
+use crate::aero::cross_flow::CrossFlowDamping;
 use crate::aero::drag::{BodyDrag, BodyPressure, DragBuildUp, FinDrag, ProtrusionDrag, RoughFrictions};
 use crate::aero::fin_geometry::FinGeometry;
 use crate::aero::fins::FinSetAero;
@@ -63,6 +64,9 @@ pub(crate) struct Compiled {
     /// The drag build-up's roughness-limited friction per roughness, worked out once.
     pub rough_frictions: RoughFrictions,
     pub rail_guides: RailGuides,
+    /// The body's cross-flow pitch damping: flown for a stage that dropped away (empty for
+    /// any other piece).
+    pub cross_flow: CrossFlowDamping,
 }
 
 impl Compiled {
@@ -120,6 +124,15 @@ impl Compiled {
         add_side_drag(&mut drag, design, &layout, &side_bodies);
         let rough_frictions = drag.rough_frictions();
         let rail_guides = rail_guides(design, &layout);
+        // A dropped stage turns over fast where its fins are small: its own cross-flow drag is
+        // what slows that (crate::aero::cross_flow). The other pieces fly as before.
+        let cross_flow = if piece == Piece::Dropped {
+            CrossFlowDamping::new(bodies.iter().map(|b| (&b.section, 1.0)).chain(
+                layout.side_sections.iter().map(|(i, s)| (s, layout.beside[*i].map_or(1.0, |b| f64::from(b.count)))),
+            ))
+        } else {
+            CrossFlowDamping::default()
+        };
         Ok(Self {
             reference_diameter_m,
             reference_area_m2,
@@ -134,6 +147,7 @@ impl Compiled {
             drag,
             rough_frictions,
             rail_guides,
+            cross_flow,
         })
     }
 

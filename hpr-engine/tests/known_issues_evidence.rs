@@ -224,9 +224,12 @@ fn highest(values: &[f64]) -> f64 {
 
 #[test]
 fn issue_3_supersonic_drag_is_the_reports() {
+    // A staged flight's drag at top speed is of whichever stack flies then, as in issue 4.
+    let staged = staged_simulations();
     let rows: Vec<Row> = flown_rows()
         .into_iter()
         .filter(|r| r.max_speed_m_s.is_some_and(|s| s.hpr > 400.0) && cd_difference(r).is_some())
+        .filter(|r| !staged.iter().any(|(file, simulation)| *file == r.file && *simulation == r.simulation))
         .collect();
     let cd: Vec<f64> = rows.iter().filter_map(cd_difference).collect();
     let apogee: Vec<f64> = rows.iter().filter_map(apogee_difference).collect();

@@ -165,16 +165,44 @@ fn pods_with_motors_fly_beside_the_stack_and_stay_on() {
 }
 
 #[test]
-fn unpowered_pods_fly_as_masses_with_a_note() {
-    let pods = r#"<podset><name>Pods</name><instancecount>2</instancecount><axialoffset method="top">0.1</axialoffset>
+fn unpowered_pods_fly_beside_the_stack_and_phantom_pods_as_masses_with_a_note() {
+    let pods = r#"<podset><name>Pods</name><instancecount>2</instancecount><radiusoffset method="surface">0.0</radiusoffset><axialoffset method="top">0.1</axialoffset>
 <subcomponents><bodytube><name>Pod</name><material type="bulk" density="1000.0">Card</material><length>0.2</length><thickness>0.001</thickness><radius>0.01</radius></bodytube></subcomponents></podset>"#;
     let with = fly(&design(pods, AT_LAUNCH, ""), false).unwrap().rocket;
     let without = fly(&design("", AT_LAUNCH, ""), false).unwrap().rocket;
-    // Two tubes of π(0.01² − 0.009²)·0.2 m³ at 1000 kg/m³.
+    // Two tubes of π(0.01² − 0.009²)·0.2 m³ at 1000 kg/m³, beside the stack for good.
     let pod_kg = 2.0 * std::f64::consts::PI * (0.01f64.powi(2) - 0.009f64.powi(2)) * 0.2 * 1000.0;
     let added = with.mass_properties(0.0).unwrap().mass_kg - without.mass_properties(0.0).unwrap().mass_kg;
     assert!((added - pod_kg).abs() < 1e-9, "added {added} kg, expected {pod_kg} kg");
-    assert!(with.notes().iter().any(|n| n.contains("2 pods flown as masses")), "{:?}", with.notes());
+    assert_eq!(with.stages()[1].beside.map(|b| b.count), Some(2));
+    assert_eq!(with.stages()[1].separation.event, hpr_engine::rocket::SeparationEvent::Never);
+    assert!(with.staging().unwrap().is_none(), "pods never leave the stack: one rocket");
+    assert!(
+        with.notes().iter().any(|n| n.contains("2 pods flown beside the stack with their own lift and drag")),
+        "{:?}",
+        with.notes()
+    );
+    // Their tubes add drag of their own.
+    let cd = |r: &hpr_engine::rocket::Rocket| r.drag_breakdown(0.3, false).unwrap().total;
+    assert!(cd(&with) > cd(&without), "{} against {}", cd(&with), cd(&without));
+    // A "phantom" pod (a tube of no length, OpenRocket's way to hold fins off the axis) is no
+    // body: its fins fly on the main body, as before.
+    let phantom = r#"<podset><name>Wing pod</name><instancecount>1</instancecount><axialoffset method="top">0.1</axialoffset>
+<subcomponents><bodytube><name>(phantom body)</name><material type="bulk" density="1000.0">Card</material><length>0.0</length><thickness>0.0</thickness><radius>0.0</radius>
+<subcomponents><trapezoidfinset><name>Wing</name><fincount>2</fincount><axialoffset method="bottom">0.0</axialoffset><material type="bulk" density="630.0">Ply</material>
+<thickness>0.003</thickness><crosssection>square</crosssection><rootchord>0.05</rootchord><tipchord>0.03</tipchord><sweeplength>0.01</sweeplength><height>0.04</height></trapezoidfinset></subcomponents></bodytube></subcomponents></podset>"#;
+    let winged = fly(&design(phantom, AT_LAUNCH, ""), false).unwrap().rocket;
+    assert!(winged.stages().is_empty(), "{:?}", winged.stages());
+    assert!(winged.notes().iter().any(|n| n.contains("1 pods flown as masses")), "{:?}", winged.notes());
+    assert!(winged.components().iter().any(|c| c.name == "Wing"));
+    // So is a pod inside the body it sits on (vanes round a motor tube, on the axis).
+    let inside = pods.replace(
+        r#"<radiusoffset method="surface">0.0</radiusoffset>"#,
+        r#"<radiusoffset method="free">0.0</radiusoffset>"#,
+    );
+    let vanes = fly(&design(&inside, AT_LAUNCH, ""), false).unwrap().rocket;
+    assert!(vanes.stages().is_empty(), "{:?}", vanes.stages());
+    assert!(vanes.notes().iter().any(|n| n.contains("2 pods flown as masses")), "{:?}", vanes.notes());
 }
 
 #[test]

@@ -1,5 +1,5 @@
 //! Parts flown beside the stack: OpenRocket's parallel stages (strap-on boosters) and the pod
-//! sets whose pods carry motors. Each is a stage of hpr's flown beside the stage it sits on
+//! sets whose pods carry motors or are bodies of their own (`has_pod_bodies`). Each is a stage of hpr's flown beside the stage it sits on
 //! ([`r::Beside`]): its body parts a little stack of their own from the set's front, each copy's
 //! axis at OpenRocket's radial distance (`radiusoffset` and its method) and angle, its parts
 //! read as the stack's are. A parallel stage separates at its own event; a pod set never does,
@@ -33,7 +33,7 @@ impl<'a> Builder<'a> {
         pods.walk().iter().any(|c| c.motor_mount.as_ref().is_some_and(|m| m.motor(id).is_some()))
     }
 
-    /// Keeps a parallel stage or a powered pod set for [`Builder::add_side_groups`]; a parallel
+    /// Keeps a parallel stage or a pod set for [`Builder::add_side_groups`]; a parallel
     /// stage that is off in this configuration is left out. Returns its aft end.
     pub(super) fn defer_beside(&mut self, group: &'a OrkComponent, frame: Frame, front_m: f64) -> Result<f64> {
         let end_m = front_m + attached_length_m(group);
@@ -131,8 +131,14 @@ impl<'a> Builder<'a> {
             self.stage_keys.push(key);
             self.beside_stages += 1;
             if component.kind == K::PodSet {
+                let what = if self.carries_motors(component) {
+                    "pods with motors flown beside the stack"
+                } else {
+                    "pods flown beside the stack with their own lift and drag"
+                };
+                let thrust = if self.carries_motors(component) { "; their thrust along the stack's axis" } else { "" };
                 self.note(format!(
-                    "{}: {} pods with motors flown beside the stack, each {:.4} m off the axis; their thrust along the stack's axis",
+                    "{}: {} {what}, each {:.4} m off the axis{thrust}",
                     where_(component),
                     beside.count,
                     beside.radial_m

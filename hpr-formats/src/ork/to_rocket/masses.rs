@@ -9,10 +9,12 @@ use super::{where_, Builder, Frame};
 use crate::ork::document::{ComponentKind as K, OrkComponent};
 
 impl<'a> Builder<'a> {
-    /// Unpowered pods: each pod's body parts become masses on the main body at their places
-    /// along it, and what the pods hold (fins, masses, recovery) is attached to the main body
-    /// part as if on its axis. The pods' own lift and drag are left out, and a note says so.
-    /// (Pods with motors fly beside the stack: [`super::beside`].)
+    /// Unpowered pods that are no bodies of their own (OpenRocket's zero-length "phantom" tubes
+    /// that hold fins off the axis, or no body part at all): each pod's body parts become
+    /// masses on the main body at their places along it, and what the pods hold (fins, masses,
+    /// recovery) is attached to the main body part as if on its axis. The pods' own lift and
+    /// drag are left out, and a note says so. (Pods with motors or bodies of their own fly
+    /// beside the stack: [`super::beside`].)
     pub(super) fn attach_pods(&mut self, pods: &'a OrkComponent, frame: Frame, front: f64) -> Result<f64> {
         let copies = pods.instance_count.max(1);
         self.note(format!(

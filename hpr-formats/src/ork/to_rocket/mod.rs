@@ -303,7 +303,11 @@ impl<'a> Builder<'a> {
                 );
                 self.devices.push((component, self.stage_number));
             }
-            Dimensions::Assembly if component.kind == K::PodSet && !self.carries_motors(component) => {
+            Dimensions::Assembly
+                if component.kind == K::PodSet
+                    && !self.carries_motors(component)
+                    && !has_pod_bodies_in_the_flow(component, frame.radius_m) =>
+            {
                 return self.attach_pods(component, frame, front)
             }
             Dimensions::Assembly => return self.defer_beside(component, frame, front),
@@ -338,6 +342,27 @@ impl<'a> Builder<'a> {
         self.sibling_tubes = saved_tubes;
         Ok(front + length)
     }
+}
+
+/// True when every pod of the set is a little rocket of body parts of some length and width,
+/// outside the body part it sits on (of outer radius `host_radius_m`), which fly beside the stack
+/// with their own lift and drag ([`beside`]). A set that holds other parts directly, a body part
+/// of no length or width (OpenRocket's "phantom" tube, which only holds fins off the axis), or
+/// pods inside the body they sit on (vanes round a motor tube) fly as masses with their fins on
+/// the main body ([`Builder::attach_pods`]).
+fn has_pod_bodies_in_the_flow(pods: &OrkComponent, host_radius_m: f64) -> bool {
+    let real = |part: &OrkComponent| match &part.dimensions {
+        Dimensions::BodyTube { length_m, radius, .. } => *length_m > 0.0 && radius.known_m().is_none_or(|r| r > 0.0),
+        Dimensions::Symmetric { length_m, .. } => *length_m > 0.0,
+        _ => false,
+    };
+    if pods.children.is_empty() || !pods.children.iter().all(real) {
+        return false;
+    }
+    let mut entries: Vec<stack::BodyEntry<'_>> = pods.children.iter().map(stack::BodyEntry::new).collect();
+    stack::resolve_body_radii(&mut entries);
+    let own_radius_m = entries.iter().map(stack::BodyEntry::largest_radius_m).fold(0.0, f64::max);
+    pods.radial.axis_distance_m(host_radius_m, own_radius_m) + own_radius_m > host_radius_m
 }
 
 /// The rocket of one configuration of a `.ork` design.

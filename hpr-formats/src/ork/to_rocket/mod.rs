@@ -114,6 +114,8 @@ struct Builder<'a> {
     /// For each of hpr's stages in order, the OpenRocket stage number its mounts and devices
     /// carry (empty for a rocket of one stage).
     stage_keys: Vec<u32>,
+    /// How many of those stages fly beside the stack.
+    beside_stages: usize,
     /// The inner tubes beside the parts being attached: (front m, aft end m, outer radius m),
     /// for a centering ring's automatic inner radius.
     sibling_tubes: Vec<(f64, f64, f64)>,
@@ -301,7 +303,11 @@ impl<'a> Builder<'a> {
                 );
                 self.devices.push((component, self.stage_number));
             }
-            Dimensions::Assembly if component.kind == K::PodSet && !self.carries_motors(component) => {
+            Dimensions::Assembly
+                if component.kind == K::PodSet
+                    && !self.carries_motors(component)
+                    && !has_pod_bodies_in_the_flow(component, frame.radius_m) =>
+            {
                 return self.attach_pods(component, frame, front)
             }
             Dimensions::Assembly => return self.defer_beside(component, frame, front),
@@ -336,6 +342,27 @@ impl<'a> Builder<'a> {
         self.sibling_tubes = saved_tubes;
         Ok(front + length)
     }
+}
+
+/// True when every pod of the set is a little rocket of body parts of some length and width,
+/// outside the body part it sits on (of outer radius `host_radius_m`), which fly beside the stack
+/// with their own lift and drag ([`beside`]). A set that holds other parts directly, a body part
+/// of no length or width (OpenRocket's "phantom" tube, which only holds fins off the axis), or
+/// pods inside the body they sit on (vanes round a motor tube) fly as masses with their fins on
+/// the main body ([`Builder::attach_pods`]).
+fn has_pod_bodies_in_the_flow(pods: &OrkComponent, host_radius_m: f64) -> bool {
+    let real = |part: &OrkComponent| match &part.dimensions {
+        Dimensions::BodyTube { length_m, radius, .. } => *length_m > 0.0 && radius.known_m().is_none_or(|r| r > 0.0),
+        Dimensions::Symmetric { length_m, .. } => *length_m > 0.0,
+        _ => false,
+    };
+    if pods.children.is_empty() || !pods.children.iter().all(real) {
+        return false;
+    }
+    let mut entries: Vec<stack::BodyEntry<'_>> = pods.children.iter().map(stack::BodyEntry::new).collect();
+    stack::resolve_body_radii(&mut entries);
+    let own_radius_m = entries.iter().map(stack::BodyEntry::largest_radius_m).fold(0.0, f64::max);
+    pods.radial.axis_distance_m(host_radius_m, own_radius_m) + own_radius_m > host_radius_m
 }
 
 /// The rocket of one configuration of a `.ork` design.
@@ -375,6 +402,7 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
             configuration: label.clone(),
             notes: Vec::new(),
             stages: Vec::new(),
+            unchecked: Default::default(),
         },
         notes,
         mounts: Vec::new(),
@@ -387,6 +415,7 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
             .collect(),
         side_groups: Vec::new(),
         stage_keys: Vec::new(),
+        beside_stages: 0,
         sibling_tubes: Vec::new(),
         solid_host: false,
     };
@@ -405,6 +434,15 @@ pub fn rocket_from_ork(document: &OrkDocument, options: &OrkFlightOptions) -> Re
     let mut design = builder.design;
     design.notes = builder.notes;
     design.stages = stage_plan;
+    // OpenRocket sums a mass wherever the file puts it, even well past the rocket's end; hpr
+    // flies it there too, noted (a design that cannot be laid out is refused just below).
+    let off_the_rocket = r::parts_off_the_rocket(&design).unwrap_or_default();
+    if !off_the_rocket.is_empty() {
+        design.unchecked.placement = true;
+        for part in off_the_rocket {
+            design.notes.push(format!("{part}: flown there, as OpenRocket flies it without checking"));
+        }
+    }
     let rocket = Rocket::from_design(design).map_err(|error| match error {
         HprError::InvalidInput(message) => HprError::InvalidInput(context(message)),
         other => other,

@@ -4,7 +4,7 @@ use hpr_api::{HprError, Result, Vector3};
 
 use super::dynamics::{angle_of_attack_rad, Dynamics, Evaluation, Phase};
 use super::events::{find_crossing, Event, EventKind};
-use super::extremes::{golden_section, FlightExtremes, Reached};
+use super::extremes::{peak_search, FlightExtremes, Reached};
 use super::geodesy::offset_to_geodetic;
 use super::integrator::{
     attempt_step, Attempt, StateVector, Step, Tolerances, POSITION_LEN, STATE_LEN, TRANSLATION_LEN,
@@ -20,6 +20,11 @@ use crate::environment::Environment;
 /// The longest step, s: it keeps the recording dense enough to read between rows on a long
 /// descent; accuracy is held by the tolerances, not by this.
 const MAX_STEP_S: f64 = 5.0;
+/// The longest step at the terminal velocity, s: there only the position is integrated, along
+/// a path as smooth as the air and the wind, and the tolerances allow steps of minutes; a
+/// recording that wants rows closer than this asks for an interval. Calisto's descent takes
+/// 10 steps under it where it took 50 under [`MAX_STEP_S`], its landing moved 1e-7 m.
+const TERMINAL_MAX_STEP_S: f64 = 60.0;
 /// The first step at liftoff, s.
 const FIRST_STEP_S: f64 = 1e-3;
 /// A step longer than this whose trial stages a model refuses is retried ten times shorter, s.
@@ -475,8 +480,9 @@ impl Run<'_> {
         let Some(bracket) = self.extremes.add_point(sample, under_power, reached_by, boundary) else {
             return Ok(());
         };
-        for (column, lo, hi) in bracket.searches() {
-            golden_section(lo, hi, |t| {
+        for search in bracket.searches() {
+            let column = search.column;
+            peak_search(search.lo, search.hi, search.known, |t| {
                 let mut y = bracket.state_at(t);
                 self.dynamics.settle_detached(t, &mut y)?;
                 let inside = self.sample_as(t, &y, false, false)?;
@@ -724,7 +730,8 @@ impl Run<'_> {
             if self.may_tumble {
                 self.step_wind_enu_m_s = self.dynamics.wind_enu_m_s(t, y[2])?;
             }
-            let mut h_try = h.min(MAX_STEP_S);
+            let longest_s = if self.dynamics.at_terminal_velocity { TERMINAL_MAX_STEP_S } else { MAX_STEP_S };
+            let mut h_try = h.min(longest_s);
             if self.dynamics.at_terminal_velocity && f[2] < 0.0 && y[2] > 0.0 {
                 // At the terminal velocity the height falls at a steady rate, and the step that
                 // crosses the ground ends a millisecond past it, not seconds (9 m) below it.

@@ -77,7 +77,7 @@ pub fn angle_of_attack_rad(y: &StateVector, evaluation: &Evaluation) -> f64 {
         return evaluation.alpha_rad;
     }
     let k = state::body_to_launch(&state::quaternion(y));
-    body_angle_of_attack_rad(&(k.transpose() * evaluation.relative_enu_m_s), evaluation.airspeed_m_s)
+    body_angle_of_attack_rad(&k.tr_mul(&evaluation.relative_enu_m_s), evaluation.airspeed_m_s)
 }
 
 /// The attitude and the flow over the body at one state, for the free-flight equations.
@@ -392,7 +392,7 @@ impl<'a> Dynamics<'a> {
             Phase::Rail | Phase::Free => {
                 let attitude = state::quaternion(y);
                 let body_to_launch = state::body_to_launch(&attitude);
-                let relative_body = body_to_launch.transpose() * relative_enu;
+                let relative_body = body_to_launch.tr_mul(&relative_enu);
                 let alpha = body_angle_of_attack_rad(&relative_body, airspeed);
                 evaluation.alpha_rad = alpha;
                 let mut thrust = match thrust_if_burning {
@@ -681,21 +681,27 @@ impl<'a> Dynamics<'a> {
             MomentReference::RocketPy113 => 2.0 * self.dry_cg_m - mass.cg_m,
         };
         for surface in &self.surfaces {
-            // The surface's centre of pressure from the centre of mass, body axes (b₃ forward).
-            let lever = Vector3::new(0.0, 0.0, mass.cg_m - surface.cp_m);
-            let local = relative_body + omega.cross(&lever);
-            let lateral = (local.x * local.x + local.y * local.y).sqrt();
+            // The surface's centre of pressure from the centre of mass along b₃ (forward): the
+            // flow it sees is v + ω × (0, 0, l), written out, as the cross product's terms in
+            // the lever's zeros add nothing.
+            let lever = mass.cg_m - surface.cp_m;
+            let (x, y, z) = (relative_body.x + omega.y * lever, relative_body.y - omega.x * lever, relative_body.z);
+            let lateral_sq = x * x + y * y;
+            let lateral = lateral_sq.sqrt();
             if lateral <= STILL_AIR_M_S {
                 continue;
             }
-            let local_speed_sq = local.norm_squared();
-            let alpha = angle_off_axis(lateral, local.z);
+            let local_speed_sq = lateral_sq + z * z;
+            let alpha = angle_off_axis(lateral, z);
             let normal = 0.5 * air.density_kg_m3 * local_speed_sq * area * surface.cn_alpha_per_rad * alpha;
             // The normal force pushes the surface the way the air flows past it sideways.
-            let surface_force = Vector3::new(-normal * local.x / lateral, -normal * local.y / lateral, 0.0);
-            force += surface_force;
-            let arm = Vector3::new(0.0, 0.0, moment_reference_m - surface.cp_m);
-            moment += arm.cross(&surface_force);
+            let (fx, fy) = (-normal * x / lateral, -normal * y / lateral);
+            force.x += fx;
+            force.y += fy;
+            // Its moment about the reference, arm (0, 0, a) × (fx, fy, 0), written out.
+            let arm = moment_reference_m - surface.cp_m;
+            moment.x -= arm * fy;
+            moment.y += arm * fx;
         }
         if airspeed > STILL_AIR_M_S {
             let roll_rate_term = omega.z * diameter / (2.0 * airspeed);

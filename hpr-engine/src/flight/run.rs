@@ -22,8 +22,9 @@ use crate::environment::Environment;
 const MAX_STEP_S: f64 = 5.0;
 /// The longest step at the terminal velocity, s: there only the position is integrated, along
 /// a path as smooth as the air and the wind, and the tolerances allow steps of minutes; a
-/// recording that wants rows closer than this asks for an interval. Calisto's descent takes
-/// 10 steps under it where it took 50 under [`MAX_STEP_S`], its landing moved 1e-7 m.
+/// recording that wants rows closer than this asks for an interval. Calisto's calm flight
+/// takes 15 steps at its terminal velocity under it where it took 59 under [`MAX_STEP_S`], its
+/// landing moved 1e-7 m.
 const TERMINAL_MAX_STEP_S: f64 = 60.0;
 /// The first step at liftoff, s.
 const FIRST_STEP_S: f64 = 1e-3;

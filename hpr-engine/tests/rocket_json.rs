@@ -21,6 +21,11 @@ fn random_placement(rng: &mut ChaCha8Rng) -> Placement {
     Placement { position: positions[rng.gen_range(0..4)], offset_m: rng.gen_range(-0.02..0.02) }
 }
 
+/// Now and then a part repeated a few times, a few centimetres apart.
+fn random_repeat(rng: &mut ChaCha8Rng) -> Option<Repeat> {
+    rng.gen_bool(0.3).then(|| Repeat { count: rng.gen_range(1..5), spacing_m: rng.gen_range(0.0..0.03) })
+}
+
 fn random_overrides(rng: &mut ChaCha8Rng) -> Overrides {
     if rng.gen_bool(0.7) {
         return Overrides::default();
@@ -144,6 +149,7 @@ fn random_rocket(seed: u64) -> Rocket {
             inner_radius_m: if rng.gen_bool(0.5) { 0.0 } else { 0.0155 },
             material: random_material(&mut rng),
             placement: random_placement(&mut rng),
+            repeat: random_repeat(&mut rng),
         };
         rocket.add_component(attach(ComponentKind::Ring(ring), &mut rng)).unwrap();
     }
@@ -154,6 +160,7 @@ fn random_rocket(seed: u64) -> Rocket {
             inner_radius_m: 0.0035,
             material: random_material(&mut rng),
             placement: random_placement(&mut rng),
+            repeat: random_repeat(&mut rng),
         };
         rocket.add_component(attach(ComponentKind::LaunchLug(lug), &mut rng)).unwrap();
     } else {
@@ -163,6 +170,7 @@ fn random_rocket(seed: u64) -> Rocket {
                 height_m: 0.008,
                 mass_kg: 0.005,
                 placement: random_placement(&mut rng),
+                repeat: random_repeat(&mut rng),
             };
             rocket.add_component(attach(ComponentKind::RailButton(button), &mut rng)).unwrap();
         }

@@ -98,6 +98,7 @@ pub fn simple_model_rocket() -> Rocket {
                 inner_radius_m: 0.0025,
                 material: cardboard(),
                 placement: Placement { position: Position::Middle, offset_m: 0.0 },
+                repeat: None,
             }),
         ),
         on(
@@ -129,6 +130,7 @@ pub fn simple_model_rocket() -> Rocket {
                 inner_radius_m: 0.0095,
                 material: cardboard(),
                 placement: Placement { position: Position::Bottom, offset_m: -0.045 },
+                repeat: None,
             }),
         ),
         on(
@@ -140,6 +142,7 @@ pub fn simple_model_rocket() -> Rocket {
                 inner_radius_m: 0.0095,
                 material: cardboard(),
                 placement: Placement { position: Position::Bottom, offset_m: 0.0 },
+                repeat: None,
             }),
         ),
         on(
@@ -165,6 +168,7 @@ pub fn simple_model_rocket() -> Rocket {
                 inner_radius_m: 0.006,
                 material: cardboard(),
                 placement: Placement { position: Position::FromNoseTip, offset_m: 0.4 + 0.005 - 0.075 + 0.002 },
+                repeat: None,
             }),
         ),
     ];

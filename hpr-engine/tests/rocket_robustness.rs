@@ -30,6 +30,14 @@ fn placement(rng: &mut ChaCha8Rng) -> Placement {
     Placement { position: positions[rng.gen_range(0..5)], offset_m: wild(rng, 0.05) }
 }
 
+/// Now and then a repeat, of a count that may be zero or past the most, spaced wildly.
+fn repeat(rng: &mut ChaCha8Rng) -> Option<Repeat> {
+    rng.gen_bool(0.3).then(|| Repeat {
+        count: [0, 1, 2, 3, Repeat::MAX_COUNT, Repeat::MAX_COUNT + 1, u32::MAX][rng.gen_range(0..7)],
+        spacing_m: wild(rng, 0.01),
+    })
+}
+
 fn random_component(rng: &mut ChaCha8Rng, count: usize) -> Component {
     let r = 0.03;
     let kind = match rng.gen_range(0..9) {
@@ -103,6 +111,7 @@ fn random_component(rng: &mut ChaCha8Rng, count: usize) -> Component {
             inner_radius_m: wild(rng, 0.01),
             material: material(rng),
             placement: placement(rng),
+            repeat: repeat(rng),
         }),
         6 => ComponentKind::LaunchLug(LaunchLug {
             length_m: wild(rng, 0.03),
@@ -110,12 +119,14 @@ fn random_component(rng: &mut ChaCha8Rng, count: usize) -> Component {
             inner_radius_m: wild(rng, 0.003),
             material: material(rng),
             placement: placement(rng),
+            repeat: repeat(rng),
         }),
         7 => ComponentKind::RailButton(RailButton {
             outer_diameter_m: wild(rng, 0.01),
             height_m: wild(rng, 0.008),
             mass_kg: wild(rng, 0.005),
             placement: placement(rng),
+            repeat: repeat(rng),
         }),
         _ => ComponentKind::Mass(MassPart {
             mass_kg: wild(rng, 0.1),

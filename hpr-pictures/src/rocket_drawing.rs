@@ -84,8 +84,10 @@ pub fn draw_rocket(rocket: &Rocket) -> Result<RocketDrawing> {
     let mut outside = String::new();
     let mut inside = String::new();
     for (index, component) in rocket.components().iter().enumerate() {
-        let extent = rocket.component_extents_m()[index];
-        draw_attached(rocket, &drawing, component, index, extent, &mut outside, &mut inside)?;
+        // A repeated lug, button or ring is drawn at each of its instances.
+        for extent in rocket.instance_extents_m(index) {
+            draw_attached(rocket, &drawing, component, index, extent, &mut outside, &mut inside)?;
+        }
     }
     for motor in rocket.placed_motors() {
         let offsets: Vec<f64> =
@@ -156,15 +158,18 @@ fn body_class(kind: &ComponentKind) -> &'static str {
 fn half_height_m(rocket: &Rocket) -> Result<f64> {
     let mut half = rocket.reference_diameter_m() / 2.0;
     for (index, component) in rocket.components().iter().enumerate() {
-        let x_fore = rocket.component_extents_m()[index].0;
-        let top = match &component.kind {
-            ComponentKind::FinSet(fins) => rocket.body_radius_at_m(x_fore) + FinGeometry::new(&fins.planform)?.span_m,
-            ComponentKind::LaunchLug(lug) => rocket.body_radius_at_m(x_fore) + 2.0 * lug.outer_radius_m,
-            ComponentKind::TubeFinSet(tubes) => rocket.body_radius_at_m(x_fore) + 2.0 * tubes.outer_radius_m,
-            ComponentKind::RailButton(button) => rocket.body_radius_at_m(x_fore) + button.height_m,
-            _ => 0.0,
-        };
-        half = half.max(top);
+        for (x_fore, _) in rocket.instance_extents_m(index) {
+            let top = match &component.kind {
+                ComponentKind::FinSet(fins) => {
+                    rocket.body_radius_at_m(x_fore) + FinGeometry::new(&fins.planform)?.span_m
+                }
+                ComponentKind::LaunchLug(lug) => rocket.body_radius_at_m(x_fore) + 2.0 * lug.outer_radius_m,
+                ComponentKind::TubeFinSet(tubes) => rocket.body_radius_at_m(x_fore) + 2.0 * tubes.outer_radius_m,
+                ComponentKind::RailButton(button) => rocket.body_radius_at_m(x_fore) + button.height_m,
+                _ => 0.0,
+            };
+            half = half.max(top);
+        }
     }
     Ok(half)
 }

@@ -92,8 +92,10 @@ pub struct ProtrusionDrag {
     pub length_m: f64,
     /// The bore's roughness, m (a lug's finish).
     pub roughness_m: f64,
-    /// Its coefficient in place of the model's, when overridden.
+    /// Its coefficient in place of the model's, when overridden (each instance's).
     pub cd_override: Option<f64>,
+    /// How many of it there are, one behind another (a repeated lug or button).
+    pub count: u32,
 }
 
 /// Everything the build-up needs of a rocket, made once when the rocket changes.
@@ -373,17 +375,20 @@ impl DragBuildUp {
         let base_area = if thrusting { (self.base_area_m2 - self.motor_area_m2).max(0.0) } else { self.base_area_m2 };
         out.base += c_base * base_area / a_ref;
         for p in &self.protrusions {
+            // Each instance of a repeat meets the same flow, so they add up to count times one.
+            let count = f64::from(p.count);
             if let Some(cd) = p.cd_override {
-                out.overridden += cd;
+                out.overridden += count * cd;
                 continue;
             }
-            out.protrusions += if p.inner_radius_m > 0.0 {
-                let bore_reynolds = reynolds * 2.0 * p.inner_radius_m / self.length_m;
-                tube_cd(p, mach, bore_reynolds) / a_ref
-            } else {
-                // Physics reference §5.3 (Niskanen eq. 3.92) with l = d, on the button's disc.
-                c_stag * PI * p.outer_radius_m.powi(2) / a_ref
-            };
+            out.protrusions += count
+                * if p.inner_radius_m > 0.0 {
+                    let bore_reynolds = reynolds * 2.0 * p.inner_radius_m / self.length_m;
+                    tube_cd(p, mach, bore_reynolds) / a_ref
+                } else {
+                    // Physics reference §5.3 (Niskanen eq. 3.92) with l = d, on the button's disc.
+                    c_stag * PI * p.outer_radius_m.powi(2) / a_ref
+                };
         }
         out.total = out.friction + out.body_pressure + out.fin_pressure + out.base + out.protrusions + out.overridden;
         out
@@ -496,6 +501,7 @@ mod tests {
             length_m: 0.01,
             roughness_m: 60e-6,
             cd_override: None,
+            count: 1,
         });
         let with = rocket.breakdown(0.3, reynolds, false).total;
         assert!((with - without - 0.00869).abs() < 1e-5);
@@ -512,6 +518,7 @@ mod tests {
             length_m: 0.035,
             roughness_m: 60e-6,
             cd_override: None,
+            count: 1,
         };
         let laminar = tube_cd(&lug, 0.2, 1000.0);
         let annulus = PI * (0.0035f64.powi(2) - 0.0025f64.powi(2));

@@ -109,27 +109,11 @@ impl MassElement {
 
     /// The sum of several elements about their common centre (parallel-axis theorem).
     pub fn sum(elements: impl IntoIterator<Item = MassElement>) -> Self {
-        let mut mass = 0.0;
-        let mut moment = 0.0;
-        let mut axial = 0.0;
-        // Σ (I_c + m x²), shifted to the common centre at the end.
-        let mut transverse_about_tip = 0.0;
+        let mut sum = MassSum::default();
         for e in elements {
-            mass += e.mass_kg;
-            moment += e.mass_kg * e.cg_m;
-            axial += e.inertia_axial_kg_m2;
-            transverse_about_tip += e.inertia_transverse_kg_m2 + e.mass_kg * e.cg_m * e.cg_m;
+            sum.add(e);
         }
-        if mass <= 0.0 {
-            return Self::ZERO;
-        }
-        let cg = moment / mass;
-        Self {
-            mass_kg: mass,
-            cg_m: cg,
-            inertia_axial_kg_m2: axial,
-            inertia_transverse_kg_m2: (transverse_about_tip - mass * cg * cg).max(0.0),
-        }
+        sum.total()
     }
 
     /// The same distribution scaled to `mass_kg` (inertias scale with it).
@@ -156,6 +140,42 @@ impl MassElement {
     pub fn transverse_about(&self, x_m: f64) -> f64 {
         let d = self.cg_m - x_m;
         self.inertia_transverse_kg_m2 + self.mass_kg * d * d
+    }
+}
+
+/// [`MassElement::sum`] taken one element at a time, for parts whose elements are made as they
+/// are added (a repeat's instances): the same numbers, bit for bit, as summing them all at once.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct MassSum {
+    mass_kg: f64,
+    moment_kg_m: f64,
+    axial_kg_m2: f64,
+    /// Σ (I_c + m x²), shifted to the common centre by [`MassSum::total`].
+    transverse_about_tip_kg_m2: f64,
+}
+
+impl MassSum {
+    /// Adds one element.
+    pub fn add(&mut self, e: MassElement) {
+        self.mass_kg += e.mass_kg;
+        self.moment_kg_m += e.mass_kg * e.cg_m;
+        self.axial_kg_m2 += e.inertia_axial_kg_m2;
+        self.transverse_about_tip_kg_m2 += e.inertia_transverse_kg_m2 + e.mass_kg * e.cg_m * e.cg_m;
+    }
+
+    /// What has been added, about its common centre; [`MassElement::ZERO`] when it weighs nothing.
+    pub fn total(&self) -> MassElement {
+        let mass = self.mass_kg;
+        if mass <= 0.0 {
+            return MassElement::ZERO;
+        }
+        let cg = self.moment_kg_m / mass;
+        MassElement {
+            mass_kg: mass,
+            cg_m: cg,
+            inertia_axial_kg_m2: self.axial_kg_m2,
+            inertia_transverse_kg_m2: (self.transverse_about_tip_kg_m2 - mass * cg * cg).max(0.0),
+        }
     }
 }
 

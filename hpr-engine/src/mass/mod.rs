@@ -13,5 +13,5 @@
 mod element;
 mod fins;
 
-pub use element::MassElement;
+pub use element::{MassElement, MassSum};
 pub(crate) use fins::fin_set_element;

@@ -436,6 +436,7 @@ impl Rocket {
             inner_radius_m: inner_diameter_m / 2.0,
             material: material(material_id)?,
             placement,
+            repeat: None,
         };
         self.add_attached("launch lug".into(), parent, ComponentKind::LaunchLug(lug))
     }
@@ -449,7 +450,7 @@ impl Rocket {
         placement: Placement,
     ) -> Result<usize> {
         let parent = self.last_tube("rail buttons")?;
-        let button = RailButton { outer_diameter_m, height_m, mass_kg, placement };
+        let button = RailButton { outer_diameter_m, height_m, mass_kg, placement, repeat: None };
         self.add_attached("rail button".into(), parent, ComponentKind::RailButton(button))
     }
 

@@ -7,7 +7,7 @@ use hpr_api::{HprError, Result};
 
 use super::component::ComponentKind;
 use super::design::{Design, MountedMotor};
-use super::layout::{label, Layout, Piece};
+use super::layout::{attached_length, label, Layout, Piece};
 use super::structure::structure_mass;
 use crate::aero::body::{BodyIntegrals, BodySection};
 use crate::aero::drag::{BodyDrag, BodyPressure, DragBuildUp, FinDrag, ProtrusionDrag, RoughFrictions};
@@ -391,6 +391,7 @@ fn drag_build_up(
                 length_m: l.length_m,
                 roughness_m: super::component::REGULAR_PAINT_ROUGHNESS_M,
                 cd_override: override_cd,
+                count: c.kind.repeat().count,
             }),
             ComponentKind::RailButton(b) => out.protrusions.push(ProtrusionDrag {
                 outer_radius_m: 0.5 * b.outer_diameter_m,
@@ -398,6 +399,7 @@ fn drag_build_up(
                 length_m: b.outer_diameter_m,
                 roughness_m: super::component::REGULAR_PAINT_ROUGHNESS_M,
                 cd_override: override_cd,
+                count: c.kind.repeat().count,
             }),
             _ => {}
         }
@@ -459,12 +461,21 @@ fn add_side_drag(out: &mut DragBuildUp, design: &Design, layout: &Layout, side_b
 }
 
 fn rail_guides(design: &Design, layout: &Layout) -> RailGuides {
+    // A repeat's first and last instances are its guides furthest forward and aft.
     let centres: Vec<f64> = design
         .components
         .iter()
         .enumerate()
         .filter(|(_, c)| matches!(c.kind, ComponentKind::LaunchLug(_) | ComponentKind::RailButton(_)))
-        .map(|(i, _)| 0.5 * (layout.extents_m[i].0 + layout.extents_m[i].1))
+        .flat_map(|(i, c)| {
+            let repeat = c.kind.repeat();
+            let ends = if repeat.count > 1 {
+                repeat.ends_m(layout.extents_m[i].0, attached_length(&c.kind, None))
+            } else {
+                [layout.extents_m[i]; 2]
+            };
+            ends.map(|(fore, aft)| 0.5 * (fore + aft))
+        })
         .collect();
     RailGuides { forward_m: centres.iter().copied().reduce(f64::min), aft_m: centres.iter().copied().reduce(f64::max) }
 }

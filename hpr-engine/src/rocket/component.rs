@@ -23,6 +23,7 @@
 //! | inner tube, coupler, motor mount with cluster | [`InnerTube`] with a [`MotorMount`] (`cluster_count` and one `cluster_radius_m` standing for the layout) |
 //! | centering ring, bulkhead, engine block | [`Ring`] (a bulkhead has inner radius 0) |
 //! | launch lug, rail button | [`LaunchLug`], [`RailButton`] |
+//! | instance count and separation (lugs, buttons, rings) | one part with a [`Repeat`] |
 //! | mass component, shock cord, parachute, streamer (as mass) | [`MassPart`] with its [`MassKind`] and packed length and radius |
 //! | `overridemass`, `overridecg`, `overridesubcomponents`, `overridecd` | [`Overrides`] (the CG aft of the part's own forward end) |
 //! | finish | each outside part's `roughness_m` (OpenRocket's table, OpenRocket reference §2.2) |
@@ -374,6 +375,47 @@ pub struct InnerTube {
     pub motor_mount: Option<MotorMount>,
 }
 
+/// A part repeated along the body: `count` of the same shape, each `spacing_m` aft of the one
+/// before (OpenRocket's instance count and separation), kept as one part with a count so that
+/// nothing is built or stored per instance. The part's placement places the first; its
+/// overrides apply to each, as they would to each of `count` parts placed one by one.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Repeat {
+    /// How many, 1 to [`Repeat::MAX_COUNT`].
+    pub count: u32,
+    /// How far each one's forward end is aft of the one before's, m (zero or more).
+    #[serde(default)]
+    pub spacing_m: f64,
+}
+
+impl Repeat {
+    /// The most instances a repeat may have: each is weighed once whenever the rocket is built,
+    /// and OpenRocket's designs use a few (two rail buttons, three centering rings).
+    pub const MAX_COUNT: u32 = 10_000;
+
+    /// One of it: a part that is not repeated.
+    pub const ONCE: Repeat = Repeat { count: 1, spacing_m: 0.0 };
+
+    /// Instance `k`'s forward and aft ends, m (`k` from 0), the first's forward end at
+    /// `first_fore_m`, each `length_m` long.
+    pub fn instance_m(self, k: u32, first_fore_m: f64, length_m: f64) -> (f64, f64) {
+        let fore = first_fore_m + f64::from(k) * self.spacing_m;
+        (fore, fore + length_m)
+    }
+
+    /// Every instance's forward and aft ends, m, first to last (see [`Repeat::instance_m`]).
+    pub fn extents_m(self, first_fore_m: f64, length_m: f64) -> impl Iterator<Item = (f64, f64)> {
+        (0..self.count).map(move |k| self.instance_m(k, first_fore_m, length_m))
+    }
+
+    /// The first and the last instance's ends, m.
+    pub fn ends_m(self, first_fore_m: f64, length_m: f64) -> [(f64, f64); 2] {
+        let last = self.count.max(1) - 1;
+        [self.instance_m(0, first_fore_m, length_m), self.instance_m(last, first_fore_m, length_m)]
+    }
+}
+
 /// A ring or disc inside the body: a centering ring, a bulkhead (inner radius 0), an engine
 /// block (mass and inertia only).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -390,6 +432,9 @@ pub struct Ring {
     pub material: PartMaterial,
     /// Where it sits along the parent.
     pub placement: Placement,
+    /// Repeated along the body, when it is (one part with a count: [`Repeat`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub repeat: Option<Repeat>,
 }
 
 /// A launch lug: a short tube on the outside of the body (drag, mass, a rail guide).
@@ -406,6 +451,9 @@ pub struct LaunchLug {
     pub material: PartMaterial,
     /// Where it sits along the parent.
     pub placement: Placement,
+    /// Repeated along the body, when it is (one part with a count: [`Repeat`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub repeat: Option<Repeat>,
 }
 
 /// A rail button (drag, mass, a rail guide).
@@ -420,6 +468,9 @@ pub struct RailButton {
     pub mass_kg: f64,
     /// Where it sits along the parent (its length along the body is its diameter).
     pub placement: Placement,
+    /// Repeated along the body, when it is (one part with a count: [`Repeat`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub repeat: Option<Repeat>,
 }
 
 /// What a [`MassPart`] stands for (it changes nothing in the physics; design files keep it).
@@ -487,6 +538,18 @@ impl ComponentKind {
     /// True for the nose, tubes and transitions, which make up the body's outline.
     pub fn is_body(&self) -> bool {
         matches!(self, Self::Nose(_) | Self::BodyTube(_) | Self::Transition(_))
+    }
+
+    /// The part's repeat along the body, for the kinds that may have one (lugs, buttons and
+    /// rings); [`Repeat::ONCE`] for every other part.
+    pub fn repeat(&self) -> Repeat {
+        let repeat = match self {
+            Self::Ring(r) => r.repeat,
+            Self::LaunchLug(l) => l.repeat,
+            Self::RailButton(b) => b.repeat,
+            _ => None,
+        };
+        repeat.unwrap_or(Repeat::ONCE)
     }
 
     /// A short name of the kind, for messages (`nose`, `fin set`).

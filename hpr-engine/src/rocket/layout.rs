@@ -3,7 +3,7 @@
 
 use hpr_api::{HprError, Result};
 
-use super::component::{Component, ComponentKind, Position};
+use super::component::{Component, ComponentKind, Position, Repeat};
 use super::design::Design;
 use super::stages::Beside;
 use crate::aero::body::BodySection;
@@ -36,7 +36,7 @@ pub(crate) fn label(component: &Component, index: usize) -> String {
 }
 
 /// The length an attached part takes along its parent.
-fn attached_length(kind: &ComponentKind, geometry: Option<&FinGeometry>) -> f64 {
+pub(crate) fn attached_length(kind: &ComponentKind, geometry: Option<&FinGeometry>) -> f64 {
     match kind {
         ComponentKind::FinSet(_) => geometry.map_or(0.0, |g| g.root_chord_m),
         ComponentKind::TubeFinSet(t) => t.length_m,
@@ -225,11 +225,11 @@ impl Layout {
                         Position::After => p_aft,
                         Position::FromNoseTip => 0.0,
                     };
-                extents[i] = (top, top + length);
-                let section =
-                    &sections.iter().chain(&side_sections).find(|(k, _)| *k == parent).map(|(_, s)| s.clone());
-                let at = (top + 0.5 * length - p_fore).clamp(0.0, p_aft - p_fore);
-                body_radius[i] = section.as_ref().map_or(radius, |s| s.radius_at(at));
+                // A repeat reaches from its first instance's forward end to its last's aft end.
+                let repeat = c.kind.repeat();
+                check_repeat(&name, repeat)?;
+                extents[i] = (top, repeat.ends_m(top, length)[1].1);
+                body_radius[i] = radius_along(&sections, &side_sections, (parent, p_fore, p_aft), top, length, radius);
                 inner_radius[i] = inner_radius[parent];
             }
         }
@@ -240,16 +240,24 @@ impl Layout {
         // bulkhead of one stage may sit in the coupler of the next.
         let slack_m = OUTSIDE_FRACTION * cursor;
         for (i, c) in design.components.iter().enumerate() {
-            let (front_m, aft_m) = extents[i];
-            if piece == Piece::Whole
-                && beside[i].is_none()
-                && !c.kind.is_body()
-                && (aft_m < -slack_m || front_m > cursor + slack_m)
-            {
-                return Err(HprError::invalid(format!(
-                    "the {} must be on the rocket, which runs {cursor:.3} m from the nose tip, got it from {front_m:.3} to {aft_m:.3} m",
-                    label(c, i)
-                )));
+            if piece != Piece::Whole || beside[i].is_some() || c.kind.is_body() {
+                continue;
+            }
+            // Each instance of a repeat is a part on its own: its first lies furthest forward,
+            // its last furthest aft.
+            let repeat = c.kind.repeat();
+            let ends = if repeat.count > 1 {
+                repeat.ends_m(extents[i].0, attached_length(&c.kind, None))
+            } else {
+                [extents[i]; 2]
+            };
+            for (front_m, aft_m) in ends {
+                if aft_m < -slack_m || front_m > cursor + slack_m {
+                    return Err(HprError::invalid(format!(
+                        "the {} must be on the rocket, which runs {cursor:.3} m from the nose tip, got it from {front_m:.3} to {aft_m:.3} m",
+                        label(c, i)
+                    )));
+                }
             }
         }
         Ok(Self {
@@ -263,6 +271,50 @@ impl Layout {
             max_radius_m: max_radius,
         })
     }
+}
+
+impl Layout {
+    /// The radius of the body part component `i` is on, at the middle of the instance of it
+    /// whose forward end is at `fore_m` (an instance of a repeat may sit where the body narrows).
+    pub fn radius_at_instance_m(&self, design: &Design, i: usize, fore_m: f64, length_m: f64) -> f64 {
+        let radius = design.diameter_m / 2.0;
+        match design.components[i].parent {
+            Some(p) => {
+                let (p_fore, p_aft) = self.extents_m[p];
+                radius_along(&self.sections, &self.side_sections, (p, p_fore, p_aft), fore_m, length_m, radius)
+            }
+            None => self.body_radius_m[i],
+        }
+    }
+}
+
+/// The radius of body part `parent` (running from `p_fore` to `p_aft`) at the middle of a part
+/// from `fore_m` of `length_m`, clamped to the body part; `radius` when it has no outline.
+fn radius_along(
+    sections: &[(usize, BodySection)],
+    side_sections: &[(usize, BodySection)],
+    (parent, p_fore, p_aft): (usize, f64, f64),
+    fore_m: f64,
+    length_m: f64,
+    radius: f64,
+) -> f64 {
+    let section = sections.iter().chain(side_sections).find(|(k, _)| *k == parent).map(|(_, s)| s);
+    let at = (fore_m + 0.5 * length_m - p_fore).clamp(0.0, p_aft - p_fore);
+    section.map_or(radius, |s| s.radius_at(at))
+}
+
+/// Refuses a repeat of no instances, of more than [`Repeat::MAX_COUNT`], or whose spacing is
+/// not a distance aft.
+fn check_repeat(name: &str, repeat: Repeat) -> Result<()> {
+    if repeat.count == 0 || repeat.count > Repeat::MAX_COUNT {
+        return Err(HprError::invalid(format!(
+            "the {name}'s repeat count must be 1 to {}, got {}",
+            Repeat::MAX_COUNT,
+            repeat.count
+        )));
+    }
+    hpr_api::require_non_negative(&format!("the {name}'s repeat spacing"), repeat.spacing_m, "m")?;
+    Ok(())
 }
 
 /// For each component, the placement of the beside stage it is in, if it is in one.

@@ -46,8 +46,8 @@ pub use builder::{
 };
 pub use component::{
     BodyTube, Component, ComponentKind, CrossSection, FinSet, InnerTube, LaunchLug, MassKind, MassPart, MotorMount,
-    Nose, Overrides, PartMaterial, Placement, Planform, Position, RailButton, Ring, Shoulder, Transition, TubeFinSet,
-    REGULAR_PAINT_ROUGHNESS_M,
+    Nose, Overrides, PartMaterial, Placement, Planform, Position, RailButton, Repeat, Ring, Shoulder, Transition,
+    TubeFinSet, REGULAR_PAINT_ROUGHNESS_M,
 };
 pub use design::{Design, MountedMotor, RocketOverrides};
 pub use dispersed::DispersedParts;
@@ -152,6 +152,18 @@ impl Rocket {
     /// [`Rocket::components`].
     pub fn component_extents_m(&self) -> &[(f64, f64)] {
         &self.compiled.extents_m
+    }
+
+    /// Where each instance of component `index` lies, its forward and aft ends aft of the nose
+    /// tip, m, first to last: a part that is not repeated has one, its
+    /// [`Rocket::component_extents_m`]; a repeat ([`Repeat`]) has its count. Empty for an index
+    /// past the last part.
+    pub fn instance_extents_m(&self, index: usize) -> impl Iterator<Item = (f64, f64)> + '_ {
+        let part = self.design.components.get(index).zip(self.compiled.extents_m.get(index));
+        let (repeat, extent) =
+            part.map_or((Repeat { count: 0, spacing_m: 0.0 }, (0.0, 0.0)), |(c, e)| (c.kind.repeat(), *e));
+        let length_m = part.map_or(0.0, |(c, _)| layout::attached_length(&c.kind, None));
+        (0..repeat.count).map(move |k| if repeat.count > 1 { repeat.instance_m(k, extent.0, length_m) } else { extent })
     }
 
     /// The motors.

@@ -4,10 +4,10 @@ use hpr_api::{HprError, Result};
 
 use super::component::{Component, ComponentKind};
 use super::design::Design;
-use super::layout::{label, Layout};
+use super::layout::{attached_length, label, Layout};
 use crate::aero::body::BodySection;
 use crate::aero::fins::FinSetAero;
-use crate::mass::{fin_set_element, MassElement};
+use crate::mass::{fin_set_element, MassElement, MassSum};
 
 /// Slices a nose or transition is cut into for its mass.
 const MASS_SLICES: usize = 400;
@@ -17,11 +17,33 @@ fn revolved_mass(section: &BodySection, wall_m: Option<f64>, density: f64) -> Ma
     MassElement::body_section(section, wall_m, density, MASS_SLICES)
 }
 
-/// Each component's own mass element (before overrides).
-fn own_mass(design: &Design, layout: &Layout, fins: &[FinSetAero], i: usize) -> Result<MassElement> {
+/// Where one instance of a part lies: its forward and aft ends, m, and the radius of the body
+/// part it is on at its middle, m.
+#[derive(Debug, Clone, Copy)]
+struct Instance {
+    top_m: f64,
+    bottom_m: f64,
+    body_radius_m: f64,
+}
+
+/// Instance `k` of component `i` (a part that is not repeated has one, where the layout put it).
+fn instance(design: &Design, layout: &Layout, i: usize, k: u32) -> Instance {
+    let kind = &design.components[i].kind;
+    let repeat = kind.repeat();
+    if repeat.count <= 1 {
+        let (top_m, bottom_m) = layout.extents_m[i];
+        return Instance { top_m, bottom_m, body_radius_m: layout.body_radius_m[i] };
+    }
+    let length_m = attached_length(kind, None);
+    let (top_m, bottom_m) = repeat.instance_m(k, layout.extents_m[i].0, length_m);
+    Instance { top_m, bottom_m, body_radius_m: layout.radius_at_instance_m(design, i, top_m, length_m) }
+}
+
+/// One instance's own mass element (before overrides).
+fn own_mass(design: &Design, layout: &Layout, fins: &[FinSetAero], i: usize, at: Instance) -> Result<MassElement> {
     let c = &design.components[i];
     let name = label(c, i);
-    let (top, bottom) = layout.extents_m[i];
+    let Instance { top_m: top, bottom_m: bottom, body_radius_m } = at;
     let section = || layout.sections.iter().chain(&layout.side_sections).find(|(k, _)| *k == i).map(|(_, s)| s.clone());
     let check_density =
         |density: f64| hpr_api::require_non_negative(&format!("the {name}'s material density"), density, "kg/m³");
@@ -73,7 +95,7 @@ fn own_mass(design: &Design, layout: &Layout, fins: &[FinSetAero], i: usize) -> 
         }
         ComponentKind::BodyTube(tube) => {
             check_density(tube.material.density_kg_m3)?;
-            let r = layout.body_radius_m[i];
+            let r = body_radius_m;
             MassElement::annular_cylinder(top, tube.length_m, r, r - tube.wall_m, tube.material.density_kg_m3)
         }
         ComponentKind::Transition(t) => {
@@ -99,7 +121,7 @@ fn own_mass(design: &Design, layout: &Layout, fins: &[FinSetAero], i: usize) -> 
                 t.outer_radius_m - t.wall_m,
                 t.material.density_kg_m3,
             );
-            off_axis(one.times(f64::from(t.count)), layout.body_radius_m[i] + t.outer_radius_m)
+            off_axis(one.times(f64::from(t.count)), body_radius_m + t.outer_radius_m)
         }
         ComponentKind::InnerTube(t) => {
             check_density(t.material.density_kg_m3)?;
@@ -152,13 +174,13 @@ fn own_mass(design: &Design, layout: &Layout, fins: &[FinSetAero], i: usize) -> 
                 l.inner_radius_m,
                 l.material.density_kg_m3,
             );
-            off_axis(own, layout.body_radius_m[i] + l.outer_radius_m)
+            off_axis(own, body_radius_m + l.outer_radius_m)
         }
         ComponentKind::RailButton(b) => {
             hpr_api::require_positive(&format!("the {name}'s diameter"), b.outer_diameter_m, "m")?;
             hpr_api::require_positive(&format!("the {name}'s height"), b.height_m, "m")?;
             hpr_api::require_non_negative(&format!("the {name}'s mass"), b.mass_kg, "kg")?;
-            off_axis(MassElement::point(b.mass_kg, 0.5 * (top + bottom)), layout.body_radius_m[i] + 0.5 * b.height_m)
+            off_axis(MassElement::point(b.mass_kg, 0.5 * (top + bottom)), body_radius_m + 0.5 * b.height_m)
         }
         ComponentKind::Mass(m) => {
             hpr_api::require_non_negative(&format!("the {name}'s mass"), m.mass_kg, "kg")?;
@@ -196,38 +218,55 @@ fn off_axis(element: MassElement, distance_m: f64) -> MassElement {
 }
 
 /// The structure's mass with each part's, each body part's (with its subcomponents) and the
-/// rocket's overrides applied, in that order.
+/// rocket's overrides applied, in that order. A repeat's instances are weighed one by one as
+/// they are added, so it weighs what its instances placed one by one would, bit for bit.
 pub(crate) fn structure_mass(design: &Design, layout: &Layout, fins: &[FinSetAero]) -> Result<MassElement> {
     let n = design.components.len();
-    let mut elements = Vec::with_capacity(n);
-    for (i, c) in design.components.iter().enumerate() {
-        let mut e = own_mass(design, layout, fins, i)?;
+    // Instance `k` of part `i` with its own override, each beside copy's weight added.
+    let weigh = |i: usize, k: u32| -> Result<MassElement> {
+        let c = &design.components[i];
+        let at = instance(design, layout, i, k);
+        let mut e = own_mass(design, layout, fins, i, at)?;
         if !c.overrides.overrides_subcomponents {
-            e = apply_override(e, c, i, layout)?;
+            e = apply_override(e, c, i, at.top_m)?;
         }
-        elements.push(e);
-    }
-    // A beside stage's parts weigh once in each copy, each copy's axis off the rocket's.
-    for (i, element) in elements.iter_mut().enumerate() {
+        // A beside stage's parts weigh once in each copy, each copy's axis off the rocket's.
         if let Some(beside) = layout.beside[i] {
-            *element = off_axis(element.times(f64::from(beside.count)), beside.radial_m);
+            e = off_axis(e.times(f64::from(beside.count)), beside.radial_m);
         }
-    }
+        Ok(e)
+    };
+    // Every part's first instance, in order, so the first part at fault is the one named; a
+    // repeat's checks do not depend on where its instance lies.
+    let firsts = (0..n).map(|i| weigh(i, 0)).collect::<Result<Vec<_>>>()?;
+    let add_part = |sum: &mut MassSum, i: usize| -> Result<()> {
+        sum.add(firsts[i]);
+        for k in 1..design.components[i].kind.repeat().count {
+            sum.add(weigh(i, k)?);
+        }
+        Ok(())
+    };
     // A body part that overrides its subcomponents stands for itself and all attached to it.
     let mut groups: Vec<MassElement> = Vec::new();
     let mut grouped = vec![false; n];
     for (i, c) in design.components.iter().enumerate() {
         if c.kind.is_body() && c.overrides.overrides_subcomponents {
-            let members: Vec<usize> = (0..n).filter(|&k| k == i || design.components[k].parent == Some(i)).collect();
-            let sum = MassElement::sum(members.iter().map(|&k| elements[k]));
-            for k in members {
+            let mut sum = MassSum::default();
+            for k in (0..n).filter(|&k| k == i || design.components[k].parent == Some(i)) {
+                add_part(&mut sum, k)?;
                 grouped[k] = true;
             }
-            groups.push(apply_override(sum, c, i, layout)?);
+            groups.push(apply_override(sum.total(), c, i, layout.extents_m[i].0)?);
         }
     }
-    let rest = (0..n).filter(|&k| !grouped[k]).map(|k| elements[k]);
-    let mut total = MassElement::sum(groups.into_iter().chain(rest));
+    let mut sum = MassSum::default();
+    for group in groups {
+        sum.add(group);
+    }
+    for k in (0..n).filter(|&k| !grouped[k]) {
+        add_part(&mut sum, k)?;
+    }
+    let mut total = sum.total();
     let o = &design.overrides;
     if let Some(mass) = o.mass_kg {
         hpr_api::require_positive("the rocket's mass override", mass, "kg")?;
@@ -247,7 +286,9 @@ pub(crate) fn structure_mass(design: &Design, layout: &Layout, fins: &[FinSetAer
     Ok(total)
 }
 
-fn apply_override(mut e: MassElement, c: &Component, i: usize, layout: &Layout) -> Result<MassElement> {
+/// `e` with the part's own overrides, its centre override measured aft of `top_m`, the forward
+/// end of the part (or of the instance of it that `e` is).
+fn apply_override(mut e: MassElement, c: &Component, i: usize, top_m: f64) -> Result<MassElement> {
     let name = label(c, i);
     if let Some(mass) = c.overrides.mass_kg {
         hpr_api::require_non_negative(&format!("the {name}'s mass override"), mass, "kg")?;
@@ -255,7 +296,7 @@ fn apply_override(mut e: MassElement, c: &Component, i: usize, layout: &Layout) 
     }
     if let Some(cg) = c.overrides.cg_m {
         hpr_api::require_finite(&format!("the {name}'s centre of mass override"), cg, "m")?;
-        e = e.with_cg(layout.extents_m[i].0 + cg);
+        e = e.with_cg(top_m + cg);
     }
     if let Some(cd) = c.overrides.cd {
         hpr_api::require_non_negative(&format!("the {name}'s drag coefficient override"), cd, "")?;

@@ -160,6 +160,7 @@ pub fn calisto() -> Rocket {
                     height_m: 0.008,
                     mass_kg: 0.0,
                     placement: at(centre_m - 0.5 * diameter),
+                    repeat: None,
                 }),
             ))
             .unwrap();

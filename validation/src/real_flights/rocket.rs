@@ -166,6 +166,7 @@ pub fn build_variant(spec: &RocketSpec, variant: Variant) -> Result<Rocket> {
                 height_m: height,
                 mass_kg: 0.0,
                 placement: at(centre_m - 0.5 * diameter),
+                repeat: None,
             }),
         ))?;
     }

@@ -1,13 +1,27 @@
 //! Where an attached part sits: OpenRocket's axial rules (top, middle, bottom, absolute, after)
 //! against the length a part takes along its parent.
 
-use hpr_engine::rocket::{Placement, Position};
+use hpr_engine::rocket::{Placement, Position, Repeat};
 
 use crate::ork::document::{AxialMethod, Dimensions, OrkComponent, Planform};
 
 /// A part's placement at `front_m` aft of the nose tip.
 pub(super) fn at(front_m: f64) -> Placement {
     Placement { position: Position::FromNoseTip, offset_m: front_m }
+}
+
+/// Where a part of OpenRocket's instance count and separation sits: the first instance's
+/// placement at `front_m` aft of the nose tip, and the repeat, if there is more than one. A
+/// negative separation (each instance forward of the one before) is the same instances counted
+/// from the last.
+pub(super) fn repeated_at(component: &OrkComponent, front_m: f64) -> (Placement, Option<Repeat>) {
+    let count = component.instance_count.max(1);
+    if count == 1 {
+        return (at(front_m), None);
+    }
+    let spacing_m = component.instance_separation_m;
+    let first_m = if spacing_m < 0.0 { front_m + f64::from(count - 1) * spacing_m } else { front_m };
+    (at(first_m), Some(Repeat { count, spacing_m: spacing_m.abs() }))
 }
 
 /// The length a part takes along its parent, for OpenRocket's middle and bottom rules.

@@ -341,6 +341,7 @@ fn shoulder_parts(
                 inner_radius_m: 0.0,
                 material,
                 placement: at(cap_front),
+                repeat: None,
             }),
         ));
     }

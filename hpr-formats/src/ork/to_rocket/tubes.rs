@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 
 use hpr_engine::rocket::{self as r, ComponentKind as RKind, MassKind, MassPart};
 
-use super::placement::at;
+use super::placement::{at, repeated_at};
 use super::{material, where_, Builder, Host, Placed};
 use crate::ork::document::{AutoLength, Cluster, ComponentKind as K};
 
@@ -141,7 +141,7 @@ impl<'a> Builder<'a> {
             };
             let density = material(component).density_kg_m3;
             let each_kg = PI * (file_outer.powi(2) - file_inner.min(file_outer).powi(2)) * length_m * density;
-            // Per instance, as a ring's override is applied to each instance below.
+            // Per instance: a repeated part's override applies to each of its instances.
             overrides.mass_kg = Some(each_kg);
         }
         let no_shape = *length_m <= 0.0 || inner >= outer;
@@ -180,16 +180,16 @@ impl<'a> Builder<'a> {
             };
             self.push(name, RKind::InnerTube(tube), parent, overrides);
         } else {
-            for instance in 0..count {
-                let ring = r::Ring {
-                    length_m: *length_m,
-                    outer_radius_m: Some(outer),
-                    inner_radius_m: inner,
-                    material: material(component),
-                    placement: at(front + f64::from(instance) * component.instance_separation_m),
-                };
-                self.push(name, RKind::Ring(ring), parent, overrides);
-            }
+            let (placement, repeat) = repeated_at(component, front);
+            let ring = r::Ring {
+                length_m: *length_m,
+                outer_radius_m: Some(outer),
+                inner_radius_m: inner,
+                material: material(component),
+                placement,
+                repeat,
+            };
+            self.push(name, RKind::Ring(ring), parent, overrides);
         }
         own_inner_radius
     }

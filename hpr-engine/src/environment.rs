@@ -17,9 +17,7 @@
 use std::fmt;
 use std::sync::Arc;
 
-use hpr_api::{
-    build_model, registry, require_finite, AnyModel, Atmosphere, Gravity, HprError, ModelKind, Result, Site, Wind,
-};
+use hpr_api::{build_model, registry, AnyModel, Atmosphere, Gravity, HprError, ModelKind, Result, Site, Wind};
 use hpr_models::atmosphere::ProfileAtmosphere;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
@@ -116,7 +114,7 @@ impl Environment {
                 hpr_api::readable_number(speed_m_s)
             )));
         }
-        require_finite("the wind direction", from_deg, "deg")?;
+        require_direction("the wind direction", from_deg)?;
         self.wind = constant_wind(speed_m_s, from_deg)?;
         self.wind_description = format!("{speed_m_s} m/s from {from_deg}°");
         self.wind_replaced();
@@ -390,15 +388,22 @@ impl Environment {
 
 fn checked_site(latitude_deg: f64, longitude_deg: f64, elevation_m: f64) -> Result<Site> {
     if !(latitude_deg.is_finite() && (-90.0..=90.0).contains(&latitude_deg)) {
-        return Err(HprError::invalid(format!("the latitude must be from -90 to 90 degrees, got {latitude_deg} deg")));
+        return Err(HprError::invalid(format!(
+            "the latitude must be from -90 to 90 degrees, got {} deg",
+            hpr_api::readable_number(latitude_deg)
+        )));
     }
     if !(longitude_deg.is_finite() && (-180.0..=360.0).contains(&longitude_deg)) {
         return Err(HprError::invalid(format!(
-            "the longitude must be from -180 to 360 degrees, got {longitude_deg} deg"
+            "the longitude must be from -180 to 360 degrees, got {} deg",
+            hpr_api::readable_number(longitude_deg)
         )));
     }
     if !(elevation_m.is_finite() && (-500.0..=9000.0).contains(&elevation_m)) {
-        return Err(HprError::invalid(format!("the elevation must be from -500 to 9000 m, got {elevation_m} m")));
+        return Err(HprError::invalid(format!(
+            "the elevation must be from -500 to 9000 m, got {} m",
+            hpr_api::readable_number(elevation_m)
+        )));
     }
     Ok(Site { latitude_deg, longitude_deg, elevation_m })
 }
@@ -416,6 +421,20 @@ fn gravity_named(name: &str) -> Result<Arc<dyn Gravity>> {
     match build_model(ModelKind::Gravity, name, json!({}))? {
         AnyModel::Gravity(model) => Ok(model),
         other => Err(HprError::Model(format!("the registry gave a {} model for the gravity `{name}`", other.kind()))),
+    }
+}
+
+/// Checks that `value` is a compass direction in degrees, -360 to 360 (a turn either way), naming
+/// it otherwise: past that it is no direction anyone meant, and its printed form would be as long
+/// as the number.
+pub fn require_direction(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value.abs() <= 360.0 {
+        Ok(value)
+    } else {
+        Err(HprError::invalid(format!(
+            "{name} must be from -360 to 360 degrees, got {} deg",
+            hpr_api::readable_number(value)
+        )))
     }
 }
 

@@ -216,6 +216,10 @@ impl SetupArgs {
             Some(table) => Some(table),
             None => file_drag,
         };
+        // A heading is checked where it enters (a flag, a site file, a design): a flight takes any
+        // finite one, as a Monte Carlo draw round a heading near north may pass 360.
+        let heading_deg = pick(self.heading.or(site.heading_deg), launch.heading_deg, defaults.heading_deg);
+        hpr_engine::environment::require_direction("the rail's heading", heading_deg)?;
         Ok(Setup {
             rocket,
             environment,
@@ -226,7 +230,7 @@ impl SetupArgs {
                     launch.inclination_deg,
                     defaults.inclination_deg,
                 ),
-                heading_deg: pick(self.heading.or(site.heading_deg), launch.heading_deg, defaults.heading_deg),
+                heading_deg,
                 drag,
                 descent: descent_model(&self.descent)?,
                 ..FlightOptions::default()

@@ -84,6 +84,9 @@ pub fn run(args: &SimArgs) -> Result<String> {
     Ok(out)
 }
 
+/// The most flights `--repeat` flies, as many as a Monte Carlo run.
+const MAX_REPEAT: usize = 100_000;
+
 fn timing(
     rocket: &Rocket,
     environment: &Environment,
@@ -92,8 +95,9 @@ fn timing(
     runs: usize,
     json: bool,
 ) -> Result<String> {
-    if runs == 0 {
-        return Err(HprError::invalid("--repeat must be at least 1, got 0"));
+    // Bounded as a Monte Carlo run is: each flight's time is kept for the median.
+    if runs == 0 || runs > MAX_REPEAT {
+        return Err(HprError::invalid(format!("--repeat must be 1 to {MAX_REPEAT} flights, got {runs}")));
     }
     let mut seconds = Vec::with_capacity(runs);
     for _ in 0..runs {

@@ -172,20 +172,32 @@ pub fn fly_body_summaries(
     Ok(vec![run::fly(airframe, environment, rail_length_m, options, run::Keep::Summary)?.summary])
 }
 
+/// The longest launch rail a flight may start on, m: far past any rail or tower rockets are
+/// flown from (a few metres to some tens), so that a rail no rocket leaves is refused by name
+/// instead of flying for the longest flight time on it.
+pub const MAX_RAIL_LENGTH_M: f64 = 100.0;
+
 /// The rail and options a flight is flown with, checked.
 fn check_options(rail_length_m: f64, options: &FlightOptions) -> Result<()> {
     hpr_api::require_positive("the rail length", rail_length_m, "m")?;
+    if rail_length_m > MAX_RAIL_LENGTH_M {
+        return Err(HprError::invalid(format!(
+            "the rail length must be at most {MAX_RAIL_LENGTH_M} m, longer than any launch rail or tower, got {} m",
+            hpr_api::readable_number(rail_length_m)
+        )));
+    }
     if !(options.inclination_deg.is_finite() && options.inclination_deg > 0.0 && options.inclination_deg <= 90.0) {
         return Err(HprError::invalid(format!(
             "the rail's inclination must be above 0 and at most 90 degrees, got {} deg",
-            options.inclination_deg
+            hpr_api::readable_number(options.inclination_deg)
         )));
     }
     hpr_api::require_finite("the rail's heading", options.heading_deg, "deg")?;
     if let Some(interval_s) = options.interval_s {
         if !(interval_s.is_finite() && interval_s >= 0.001) {
             return Err(HprError::invalid(format!(
-                "the recording interval must be at least 0.001 s, got {interval_s} s"
+                "the recording interval must be at least 0.001 s, got {} s",
+                hpr_api::readable_number(interval_s)
             )));
         }
     }

@@ -3,6 +3,7 @@
 #![allow(clippy::unwrap_used)] // tests may unwrap: a failure is the message
 
 mod corpus;
+mod issue_12_case_01_thrust_points;
 mod issue_12_case_02_repeats;
 mod issue_12_case_13_ambiguous_motor_names;
 mod issue_12_convert;

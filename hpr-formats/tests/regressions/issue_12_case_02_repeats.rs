@@ -189,16 +189,33 @@ fn every_repeat_of_the_shared_ork_files_is_its_instances_shared_data() {
     for folder in ["openrocket/examples", "ork-corpus"] {
         files.extend(hpr_formats::ork::ork_files_under(&data.join(folder)));
     }
-    let mut compared = 0;
+    let (mut compared, mut staged) = (0, 0);
     for file in &files {
         let Ok(design) = rocket_from_file(file, &options()) else { continue };
         if repeats(&design.rocket) == 0 {
             continue;
         }
         let expanded = one_part_per_instance(&design.rocket);
-        assert_same_rocket(&design.rocket, &expanded, 0.0, &file.display().to_string());
+        let what = file.display().to_string();
+        assert_same_rocket(&design.rocket, &expanded, 0.0, &what);
         compared += 1;
+        // A staged rocket's pieces: the stacks flown on and the stages that drop away.
+        let (Some(a), Some(b)) = (design.rocket.staging().unwrap(), expanded.staging().unwrap()) else { continue };
+        let pieces = |s: &hpr_engine::rocket::Staging| {
+            s.segments
+                .iter()
+                .map(|x| x.rocket.clone())
+                .chain(s.dropped.iter().map(|x| x.rocket.clone()))
+                .collect::<Vec<_>>()
+        };
+        for (n, (x, y)) in pieces(&a).iter().zip(pieces(&b)).enumerate() {
+            if repeats(x) > 0 {
+                println!("{what}: piece {n} repeats a part");
+            }
+            assert_same_rocket(x, &y, 0.0, &format!("{what}, piece {n}"));
+            staged += 1;
+        }
     }
-    println!("{compared} of {} designs repeat a part; each is its instances", files.len());
+    println!("{compared} of {} designs repeat a part; each is its instances, and so are the {staged} pieces of the staged ones", files.len());
     assert!(compared >= 50, "expected most of the corpus to repeat a part (two rail buttons), found {compared}");
 }

@@ -1,4 +1,4 @@
-//! Issue 12, cases 1 and 10, from the command line: a flag's absurd value is refused where it
+//! Issue 12, cases 1, 9 and 10, from the command line: a flag's absurd value is refused where it
 //! enters, naming the flag's quantity, with its number in a readable form (no 309-digit float),
 //! and nothing a flag asks for is allocated before it is checked.
 
@@ -59,4 +59,19 @@ fn a_repeat_of_a_trillion_flights_is_refused_before_anything_is_allocated() {
         "error: --repeat must be 1 to 100000 flights, got 1000000000000"
     );
     assert_eq!(refusal(&["--repeat", "0"]), "error: --repeat must be 1 to 100000 flights, got 0");
+}
+
+#[test]
+fn a_motor_query_of_no_letters_or_digits_lists_nothing_and_says_why() {
+    // Issue 12, case 9: `hpr motors ÿþ` listed every motor (an empty name starts every name).
+    for query in ["ÿþ", "--", " - "] {
+        let output = hpr(&["motors", "--", query]);
+        assert!(!output.status.success(), "hpr motors {query:?} listed: {}", String::from_utf8_lossy(&output.stdout));
+        assert!(output.stdout.is_empty());
+        assert_eq!(
+            String::from_utf8_lossy(&output.stderr).trim_end(),
+            format!("error: a motor's name must hold letters or digits, got `{query}`")
+        );
+    }
+    assert!(hpr_formats::catalog::search("ÿþ").is_empty());
 }

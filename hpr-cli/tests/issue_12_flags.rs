@@ -75,3 +75,21 @@ fn a_motor_query_of_no_letters_or_digits_lists_nothing_and_says_why() {
     }
     assert!(hpr_formats::catalog::search("ÿþ").is_empty());
 }
+
+#[test]
+fn a_named_winds_or_gravitys_absurd_parameter_is_refused_by_name() {
+    // These flew on to "a Mach number must be a finite number, zero or more, got inf", or
+    // printed a 309-digit number.
+    assert_eq!(
+        refusal(&["--wind", "power_law:reference_speed_m_s=1e308,from_deg=270"]),
+        "error: the wind model `power_law`: the power_law wind's reference_speed_m_s must be at most 150 m/s, faster than any wind measured at the ground, got 1e308 m/s"
+    );
+    assert_eq!(
+        refusal(&["--wind", "log_law:reference_speed_m_s=5,from_deg=1e308"]),
+        "error: the wind model `log_law`: the log_law wind's from_deg must be from -360 to 360 degrees, got 1e308 deg"
+    );
+    assert_eq!(
+        refusal(&["--gravity", "constant:g_m_s2=1e308"]),
+        "error: the gravity model `constant`: the constant gravity's g_m_s2 must be from 1 to 30 m/s², got 1e308 m/s²"
+    );
+}

@@ -22,10 +22,10 @@ use hpr_models::atmosphere::ProfileAtmosphere;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 
-/// The fastest constant wind a site may be given, m/s: the strongest gust measured at the
-/// ground is 113 m/s (Barrow Island, 1996, in the World Meteorological Organization's archive of
-/// weather extremes), and a faster wind is a mistyped number, not weather.
-pub const MAX_WIND_SPEED_M_S: f64 = 150.0;
+/// The fastest constant wind a site may be given, m/s: the wind models' bound
+/// ([`hpr_models::wind::MAX_WIND_SPEED_M_S`], the strongest gust measured at the ground and
+/// then some).
+pub const MAX_WIND_SPEED_M_S: f64 = hpr_models::wind::MAX_WIND_SPEED_M_S;
 
 /// A launch site with its atmosphere, wind and gravity.
 #[derive(Clone)]

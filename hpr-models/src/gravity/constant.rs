@@ -64,7 +64,8 @@ impl TryFrom<ConstantGravityConfig> for ConstantGravity {
         let g_m_s2 = require_positive("the constant gravity's g_m_s2", config.g_m_s2, "m/s²")?;
         if !(1.0..=30.0).contains(&g_m_s2) {
             return Err(HprError::invalid(format!(
-                "the constant gravity's g_m_s2 must be from 1 to 30 m/s², got {g_m_s2} m/s²"
+                "the constant gravity's g_m_s2 must be from 1 to 30 m/s², got {} m/s²",
+                hpr_api::readable_number(g_m_s2)
             )));
         }
         Ok(Self { g_m_s2 })

@@ -1,9 +1,9 @@
 //! One wind at every height, `constant`.
 
-use hpr_api::{require_non_negative, HprError, Parameter, Result, Vector3, Wind, WindContext};
+use hpr_api::{HprError, Parameter, Result, Vector3, Wind, WindContext};
 use serde::{Deserialize, Serialize};
 
-use super::{air_velocity_enu_m_s, require_direction};
+use super::{air_velocity_enu_m_s, require_direction, require_wind_speed};
 
 /// The same wind at every height and time: `speed_m_s` from `from_deg` (clockwise from north).
 /// The simplest model and what a launch report's single wind reading gives; real wind usually
@@ -68,7 +68,7 @@ impl TryFrom<ConstantWindConfig> for ConstantWind {
     type Error = HprError;
 
     fn try_from(config: ConstantWindConfig) -> Result<Self> {
-        let speed_m_s = require_non_negative("the constant wind's speed_m_s", config.speed_m_s, "m/s")?;
+        let speed_m_s = require_wind_speed("constant", "speed_m_s", config.speed_m_s)?;
         let from_deg = require_direction("constant", config.from_deg)?;
         Ok(Self { speed_m_s, from_deg, velocity_enu_m_s: air_velocity_enu_m_s(speed_m_s, from_deg) })
     }
@@ -117,7 +117,7 @@ mod tests {
         );
         assert_eq!(
             ConstantWind::new(1.0, f64::NAN).unwrap_err().to_string(),
-            "the constant wind's from_deg must be a finite number, got NaN deg"
+            "the constant wind's from_deg must be from -360 to 360 degrees, got NaN deg"
         );
         let json = r#"{"model":"constant","speed_m_s":3,"from_deg":90,"gusts":2}"#;
         assert!(serde_json::from_str::<Box<dyn Wind>>(json).is_err());

@@ -1,9 +1,9 @@
 //! The neutral surface layer's logarithmic wind profile, `log_law`.
 
-use hpr_api::{require_non_negative, require_positive, HprError, Parameter, Result, Vector3, Wind, WindContext};
+use hpr_api::{require_positive, HprError, Parameter, Result, Vector3, Wind, WindContext};
 use serde::{Deserialize, Serialize};
 
-use super::{height_above_ground_m, require_direction, FromDirection};
+use super::{height_above_ground_m, require_direction, require_wind_speed, FromDirection};
 
 /// The logarithmic wind profile of a neutrally stratified surface layer:
 /// v(h) = v_ref ln(h/z₀)/ln(h_ref/z₀), h the height above ground and z₀ the roughness length,
@@ -85,13 +85,14 @@ impl TryFrom<LogLawWindConfig> for LogLawWind {
     type Error = HprError;
 
     fn try_from(config: LogLawWindConfig) -> Result<Self> {
-        require_non_negative("the log_law wind's reference_speed_m_s", config.reference_speed_m_s, "m/s")?;
+        require_wind_speed("log_law", "reference_speed_m_s", config.reference_speed_m_s)?;
         require_positive("the log_law wind's roughness_length_m", config.roughness_length_m, "m")?;
         require_positive("the log_law wind's reference_height_m", config.reference_height_m, "m")?;
         if config.reference_height_m <= config.roughness_length_m {
             return Err(HprError::invalid(format!(
                 "the log_law wind's reference_height_m must be above its roughness_length_m ({} m), got {} m",
-                config.roughness_length_m, config.reference_height_m
+                hpr_api::readable_number(config.roughness_length_m),
+                hpr_api::readable_number(config.reference_height_m)
             )));
         }
         require_direction("log_law", config.from_deg)?;

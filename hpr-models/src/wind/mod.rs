@@ -21,7 +21,7 @@ pub use log_law::{LogLawWind, LogLawWindConfig};
 pub use power_law::{PowerLawWind, PowerLawWindConfig};
 pub use profile::{ProfileWind, ProfileWindConfig, ProfileWindLevel};
 
-use hpr_api::{require_finite, HprError, Result, Vector3, WindContext};
+use hpr_api::{require_non_negative, HprError, Result, Vector3, WindContext};
 
 /// The air's velocity, m/s east-north-up, for a wind of `speed_m_s` from `from_deg` (clockwise
 /// from north): it moves toward `from_deg` + 180°.
@@ -52,7 +52,34 @@ impl FromDirection {
 
 /// Checks a from-direction is finite, naming the model.
 pub(crate) fn require_direction(model: &str, from_deg: f64) -> Result<f64> {
-    require_finite(&format!("the {model} wind's from_deg"), from_deg, "deg")
+    // Past a turn either way it is no direction anyone meant (a mistyped number).
+    if from_deg.is_finite() && from_deg.abs() <= 360.0 {
+        Ok(from_deg)
+    } else {
+        Err(HprError::invalid(format!(
+            "the {model} wind's from_deg must be from -360 to 360 degrees, got {} deg",
+            hpr_api::readable_number(from_deg)
+        )))
+    }
+}
+
+/// The fastest wind a model may be given at its reference height, m/s: the strongest gust
+/// measured at the ground is 113 m/s (Barrow Island, 1996, in the World Meteorological
+/// Organization's archive of weather extremes), and a faster wind is a mistyped number, not
+/// weather.
+pub const MAX_WIND_SPEED_M_S: f64 = 150.0;
+
+/// A wind model's speed parameter `name`, checked zero or more and at most
+/// [`MAX_WIND_SPEED_M_S`].
+pub(crate) fn require_wind_speed(model: &str, name: &str, speed_m_s: f64) -> Result<f64> {
+    require_non_negative(&format!("the {model} wind's {name}"), speed_m_s, "m/s")?;
+    if speed_m_s > MAX_WIND_SPEED_M_S {
+        return Err(HprError::invalid(format!(
+            "the {model} wind's {name} must be at most {MAX_WIND_SPEED_M_S} m/s, faster than any wind measured at the ground, got {} m/s",
+            hpr_api::readable_number(speed_m_s)
+        )));
+    }
+    Ok(speed_m_s)
 }
 
 /// The context's height above the ground, m, checked finite.

@@ -1,9 +1,9 @@
 //! Wind speed growing as a power of the height above ground, `power_law`.
 
-use hpr_api::{require_non_negative, require_positive, HprError, Parameter, Result, Vector3, Wind, WindContext};
+use hpr_api::{require_positive, HprError, Parameter, Result, Vector3, Wind, WindContext};
 use serde::{Deserialize, Serialize};
 
-use super::{height_above_ground_m, require_direction, FromDirection};
+use super::{height_above_ground_m, require_direction, require_wind_speed, FromDirection};
 
 /// The wind-profile power law (Hellmann): v(h) = v_ref (h/h_ref)^α with h the height above
 /// ground, one direction at every height, calm at and below the ground. The exponent α is 1/7
@@ -81,7 +81,7 @@ impl TryFrom<PowerLawWindConfig> for PowerLawWind {
     type Error = HprError;
 
     fn try_from(config: PowerLawWindConfig) -> Result<Self> {
-        require_non_negative("the power_law wind's reference_speed_m_s", config.reference_speed_m_s, "m/s")?;
+        require_wind_speed("power_law", "reference_speed_m_s", config.reference_speed_m_s)?;
         require_positive("the power_law wind's reference_height_m", config.reference_height_m, "m")?;
         if !(config.exponent.is_finite() && (0.0..=1.0).contains(&config.exponent)) {
             return Err(HprError::invalid(format!(

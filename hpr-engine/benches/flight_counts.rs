@@ -6,7 +6,7 @@
 //!     flight_counts CASE N [integrated] [unscattered] [threads:T]
 //!
 //! CASE is one of `support::Case`'s (`calisto`, `calisto-recorded`, `interval:S`, `main:A`,
-//! `tubes:K`), flown N times, or `mc`: a Monte Carlo of N dispersed Calisto flights as
+//! `tubes:K`, `first`, `two-stage`), flown N times, or `mc`: a Monte Carlo of N dispersed Calisto flights as
 //! `validation/rocketpy/speed_ratio_mc.py` flies it, on one thread (on T with `threads:T`, on
 //! every core with `threads:0`, to time it with `/usr/bin/time` and see both cores busy).
 //! `unscattered` flies that run with nothing scattered (each flight its nominal one, through the

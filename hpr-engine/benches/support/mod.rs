@@ -144,8 +144,9 @@ pub fn process_cpu_s() -> f64 {
 
 /// One flight the cost benches fly again and again, by name: `calisto` (its summary alone, as a
 /// Monte Carlo flies it), `calisto-recorded` (every step's row), `interval:S` (Calisto recorded
-/// every S seconds), `main:A` (Calisto's summary with a main of A m²) and `tubes:K` (the first
-/// rocket in K body tubes, its summary, at its site).
+/// every S seconds), `main:A` (Calisto's summary with a main of A m²), `tubes:K` (the first
+/// rocket in K body tubes, its summary, at its site), `first` (the first rocket at its site) and
+/// `two-stage` (the same rocket on the Stages chapter's booster, both bodies to the ground).
 #[derive(Debug)]
 pub struct Case {
     rocket: Rocket,
@@ -172,6 +173,12 @@ impl Case {
             "main" => {
                 let (rocket, environment, options) = calisto_with_main(number?);
                 (rocket, environment, 5.2, options, false)
+            }
+            "first" | "two-stage" => {
+                use hpr_formats::example;
+                let site = example::environment().expect("the example's site");
+                let rocket = if kind == "first" { example::rocket() } else { example::two_stage_rocket() };
+                (rocket.expect("the example builds"), site, example::RAIL_LENGTH_M, example::flight_options(), false)
             }
             "tubes" => {
                 let site = hpr_formats::example::environment().expect("the example's site");

@@ -51,6 +51,8 @@ pub(crate) struct Compiled {
     pub length_m: f64,
     /// Each component's forward and aft ends aft of the nose tip, m.
     pub extents_m: Vec<(f64, f64)>,
+    /// Each attached part's placement (see [`super::Repeat::instance_m`]).
+    pub anchors_m: Vec<(f64, f64)>,
     pub bodies: Vec<CompiledBody>,
     /// The body parts of the stages flown beside the stack, every copy's lift and areas summed
     /// (see [`super::stages::Beside`]).
@@ -138,6 +140,7 @@ impl Compiled {
             reference_area_m2,
             length_m: layout.length_m,
             extents_m: layout.extents_m,
+            anchors_m: layout.anchors_m,
             bodies,
             side_bodies,
             fins,
@@ -495,7 +498,7 @@ fn rail_guides(design: &Design, layout: &Layout) -> RailGuides {
         .flat_map(|(i, c)| {
             let repeat = c.kind.repeat();
             let ends = if repeat.count > 1 {
-                repeat.ends_m(layout.extents_m[i].0, attached_length(&c.kind, None))
+                repeat.ends_m(layout.anchors_m[i], attached_length(&c.kind, None))
             } else {
                 [layout.extents_m[i]; 2]
             };

@@ -397,22 +397,25 @@ impl Repeat {
     /// One of it: a part that is not repeated.
     pub const ONCE: Repeat = Repeat { count: 1, spacing_m: 0.0 };
 
-    /// Instance `k`'s forward and aft ends, m (`k` from 0), the first's forward end at
-    /// `first_fore_m`, each `length_m` long.
-    pub fn instance_m(self, k: u32, first_fore_m: f64, length_m: f64) -> (f64, f64) {
-        let fore = first_fore_m + f64::from(k) * self.spacing_m;
+    /// Instance `k`'s forward and aft ends, m (`k` from 0), each `length_m` long. `anchor_m` is
+    /// the part's placement: its offset and the point on its parent the offset is taken from,
+    /// m. Instance `k` is placed as a part whose offset is `k` spacings further aft, in the same
+    /// sums, so a repeat lies where its instances added one by one would, to the last bit.
+    pub fn instance_m(self, k: u32, anchor_m: (f64, f64), length_m: f64) -> (f64, f64) {
+        let (offset_m, from_m) = anchor_m;
+        let fore = (offset_m + f64::from(k) * self.spacing_m) + from_m;
         (fore, fore + length_m)
     }
 
     /// Every instance's forward and aft ends, m, first to last (see [`Repeat::instance_m`]).
-    pub fn extents_m(self, first_fore_m: f64, length_m: f64) -> impl Iterator<Item = (f64, f64)> {
-        (0..self.count).map(move |k| self.instance_m(k, first_fore_m, length_m))
+    pub fn extents_m(self, anchor_m: (f64, f64), length_m: f64) -> impl Iterator<Item = (f64, f64)> {
+        (0..self.count).map(move |k| self.instance_m(k, anchor_m, length_m))
     }
 
     /// The first and the last instance's ends, m.
-    pub fn ends_m(self, first_fore_m: f64, length_m: f64) -> [(f64, f64); 2] {
+    pub fn ends_m(self, anchor_m: (f64, f64), length_m: f64) -> [(f64, f64); 2] {
         let last = self.count.max(1) - 1;
-        [self.instance_m(0, first_fore_m, length_m), self.instance_m(last, first_fore_m, length_m)]
+        [self.instance_m(0, anchor_m, length_m), self.instance_m(last, anchor_m, length_m)]
     }
 }
 

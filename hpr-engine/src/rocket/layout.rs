@@ -12,6 +12,9 @@ use crate::aero::fin_geometry::FinGeometry;
 /// Where every part is.
 pub(crate) struct Layout {
     pub extents_m: Vec<(f64, f64)>,
+    /// Each attached part's placement, its offset and the point on its parent it is taken from,
+    /// m (see [`super::Repeat::instance_m`]); zeros for a body part.
+    pub anchors_m: Vec<(f64, f64)>,
     pub sections: Vec<(usize, BodySection)>,
     /// The body parts of the stages flown beside the stack (boosters, pods), each copy's own
     /// outline: not part of the stack's, whose drag and lift they add to.
@@ -97,7 +100,7 @@ impl Layout {
                 // forward, its last furthest aft.
                 let repeat = c.kind.repeat();
                 let ends = if repeat.count > 1 {
-                    repeat.ends_m(self.extents_m[i].0, attached_length(&c.kind, None))
+                    repeat.ends_m(self.anchors_m[i], attached_length(&c.kind, None))
                 } else {
                     [self.extents_m[i]; 2]
                 };
@@ -113,6 +116,7 @@ impl Layout {
         let radius = design.diameter_m / 2.0;
         let n = design.components.len();
         let mut extents = vec![(0.0, 0.0); n];
+        let mut anchors = vec![(0.0, 0.0); n];
         let mut sections = Vec::new();
         let mut body_radius = vec![0.0; n];
         let mut inner_radius = vec![0.0; n];
@@ -262,24 +266,26 @@ impl Layout {
                     _ => unreachable!("body kinds are handled above"),
                 };
                 hpr_api::require_finite(&format!("the {name}'s offset"), placement.offset_m, "m")?;
-                let top = placement.offset_m
-                    + match placement.position {
-                        Position::Top => p_fore,
-                        Position::Middle => 0.5 * (p_fore + p_aft) - 0.5 * length,
-                        Position::Bottom => p_aft - length,
-                        Position::After => p_aft,
-                        Position::FromNoseTip => 0.0,
-                    };
+                let from_m = match placement.position {
+                    Position::Top => p_fore,
+                    Position::Middle => 0.5 * (p_fore + p_aft) - 0.5 * length,
+                    Position::Bottom => p_aft - length,
+                    Position::After => p_aft,
+                    Position::FromNoseTip => 0.0,
+                };
+                let top = placement.offset_m + from_m;
+                anchors[i] = (placement.offset_m, from_m);
                 // A repeat reaches from its first instance's forward end to its last's aft end.
                 let repeat = c.kind.repeat();
                 check_repeat(&name, repeat)?;
-                extents[i] = (top, repeat.ends_m(top, length)[1].1);
+                extents[i] = (top, repeat.ends_m(anchors[i], length)[1].1);
                 body_radius[i] = radius_along(&sections, &side_sections, (parent, p_fore, p_aft), top, length, radius);
                 inner_radius[i] = inner_radius[parent];
             }
         }
         Ok(Self {
             extents_m: extents,
+            anchors_m: anchors,
             sections,
             side_sections,
             beside,

@@ -165,8 +165,9 @@ impl Rocket {
         let part = self.design.components.get(index).zip(self.compiled.extents_m.get(index));
         let (repeat, extent) =
             part.map_or((Repeat { count: 0, spacing_m: 0.0 }, (0.0, 0.0)), |(c, e)| (c.kind.repeat(), *e));
+        let anchor_m = self.compiled.anchors_m.get(index).copied().unwrap_or_default();
         let length_m = part.map_or(0.0, |(c, _)| layout::attached_length(&c.kind, None));
-        (0..repeat.count).map(move |k| if repeat.count > 1 { repeat.instance_m(k, extent.0, length_m) } else { extent })
+        (0..repeat.count).map(move |k| if repeat.count > 1 { repeat.instance_m(k, anchor_m, length_m) } else { extent })
     }
 
     /// The motors.

@@ -35,7 +35,7 @@ fn instance(design: &Design, layout: &Layout, i: usize, k: u32) -> Instance {
         return Instance { top_m, bottom_m, body_radius_m: layout.body_radius_m[i] };
     }
     let length_m = attached_length(kind, None);
-    let (top_m, bottom_m) = repeat.instance_m(k, layout.extents_m[i].0, length_m);
+    let (top_m, bottom_m) = repeat.instance_m(k, layout.anchors_m[i], length_m);
     Instance { top_m, bottom_m, body_radius_m: layout.radius_at_instance_m(design, i, top_m, length_m) }
 }
 

@@ -63,9 +63,9 @@ fn repeats(rocket: &Rocket) -> usize {
     rocket.components().iter().filter(|c| c.kind.repeat().count > 1).count()
 }
 
-/// The two rockets' structure, rail guides and stability are the same numbers, and so is their
-/// drag at every speed and power, to `drag_relative` (0: bit for bit).
-fn assert_same_rocket(repeated: &Rocket, expanded: &Rocket, drag_relative: f64, what: &str) {
+/// The two rockets' structure and stability are the same numbers, their rail guides to
+/// `guides_m` (0: bit for bit), and their drag at every speed and power to `drag_relative`.
+fn assert_same_rocket(repeated: &Rocket, expanded: &Rocket, drag_relative: f64, guides_m: f64, what: &str) {
     assert_eq!(repeated.structure_mass(), expanded.structure_mass(), "{what}: the structure");
     for mach in [0.05, 0.3, 0.8, 0.95, 1.1, 1.6, 2.5] {
         for thrusting in [false, true] {
@@ -86,7 +86,14 @@ fn assert_same_rocket(repeated: &Rocket, expanded: &Rocket, drag_relative: f64, 
             }
         }
     }
-    assert_eq!(repeated.rail_guides(), expanded.rail_guides(), "{what}: the rail guides");
+    let (a, b) = (repeated.rail_guides(), expanded.rail_guides());
+    if guides_m == 0.0 {
+        assert_eq!(a, b, "{what}: the rail guides");
+    } else {
+        for (x, y) in [(a.forward_m, b.forward_m), (a.aft_m, b.aft_m)] {
+            assert!(x.zip(y).is_some_and(|(x, y)| (x - y).abs() <= guides_m) || x == y, "{what}: {a:?} against {b:?}");
+        }
+    }
     assert_eq!(repeated.margin(0.0, 0.3).unwrap(), expanded.margin(0.0, 0.3).unwrap(), "{what}: the margin");
 }
 
@@ -109,7 +116,7 @@ fn the_level_1_rockets_rail_buttons_are_one_part_and_fly_as_their_two_instances(
     assert_eq!(repeated, [("Rail buttons".to_string(), 2, 0.5)]);
     let expanded = one_part_per_instance(rocket);
     assert_eq!(expanded.components().len(), rocket.components().len() + 1);
-    assert_same_rocket(rocket, &expanded, 0.0, "level-1.ork");
+    assert_same_rocket(rocket, &expanded, 0.0, 0.0, "level-1.ork");
     let (a, b) = (flight(rocket), flight(&expanded));
     assert_eq!(a.summary(), b.summary(), "the same flight, bit for bit");
     assert_eq!(a.apogee_m().to_bits(), b.apogee_m().to_bits());
@@ -139,7 +146,7 @@ fn a_thousand_rail_buttons_are_one_part_that_weighs_and_drags_as_a_thousand() {
     // A repeat's drag is its count times one instance's, where the instances' was a thousand
     // sums one after another: the same number but for the sum's rounding, a thousand roundings
     // against one.
-    assert_same_rocket(&thousand, &expanded, 1e-12, "1000 buttons");
+    assert_same_rocket(&thousand, &expanded, 1e-12, 0.0, "1000 buttons");
     // 998 more buttons weigh 998 more buttons' mass.
     let ComponentKind::RailButton(button) = &buttons.kind else { unreachable!() };
     let added = thousand.structure_mass().mass_kg - two.structure_mass().mass_kg;
@@ -197,7 +204,7 @@ fn every_repeat_of_the_shared_ork_files_is_its_instances_shared_data() {
         }
         let expanded = one_part_per_instance(&design.rocket);
         let what = file.display().to_string();
-        assert_same_rocket(&design.rocket, &expanded, 0.0, &what);
+        assert_same_rocket(&design.rocket, &expanded, 0.0, 0.0, &what);
         compared += 1;
         // A staged rocket's pieces: the stacks flown on and the stages that drop away.
         let (Some(a), Some(b)) = (design.rocket.staging().unwrap(), expanded.staging().unwrap()) else { continue };
@@ -212,7 +219,10 @@ fn every_repeat_of_the_shared_ork_files_is_its_instances_shared_data() {
             if repeats(x) > 0 {
                 println!("{what}: piece {n} repeats a part");
             }
-            assert_same_rocket(x, &y, 0.0, &format!("{what}, piece {n}"));
+            // A piece measures a part placed from the nose tip from its own front: the instance k
+            // spacings aft is (offset - front) + k spacing there, where written out one by one it
+            // was (offset + k spacing) - front, which may differ in the last bit.
+            assert_same_rocket(x, &y, 0.0, 1e-12, &format!("{what}, piece {n}"));
             staged += 1;
         }
     }

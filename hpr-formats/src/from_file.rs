@@ -153,8 +153,23 @@ pub fn rocket_from_bytes(bytes: &[u8], file_name: &str, options: &FromFileOption
             )));
         }
     }
+    note_overhangs(&mut loaded.rocket)?;
     apply_options(&mut loaded.rocket, options)?;
     Ok(loaded)
+}
+
+/// Notes each part outside the body that reaches past its body part, whatever the file's
+/// format, once (a design converted from another file may carry the note already).
+fn note_overhangs(rocket: &mut Rocket) -> Result<()> {
+    let overhangs = hpr_engine::rocket::parts_past_their_body_part(rocket.design()).unwrap_or_default();
+    let new: Vec<String> = overhangs.into_iter().filter(|note| !rocket.design().notes.contains(note)).collect();
+    if new.is_empty() {
+        return Ok(());
+    }
+    rocket.update(|design| {
+        design.notes.extend(new);
+        Ok(())
+    })
 }
 
 /// Recovery and motor options on a design that already holds its devices and motors.

@@ -87,6 +87,9 @@ impl PyFlight {
         equations: &str,
         descent: &str,
     ) -> PyResult<Self> {
+        // Checked where it enters, as `hpr sim` checks its flag: a flight takes any finite
+        // heading, since a Monte Carlo draw round a heading near north may pass 360.
+        hpr_engine::environment::require_direction("the rail's heading", heading_deg).py()?;
         let drag_failure = Failure::default();
         let drag_model = drag_override(&rocket, drag_table, drag, &drag_failure)?;
         let (moment_reference, jet_damping) = rotational_equations(equations)?;

@@ -116,6 +116,7 @@ impl PyMonteCarlo {
         // argument rather than pyo3's OverflowError naming none.
         let runs = whole_number("runs", runs, usize::MAX)?;
         let seed = whole_number("seed", seed, u64::MAX)?;
+        hpr_engine::environment::require_direction("the rail's heading", heading_deg).py()?;
         let flights = match flights {
             Some((start, stop)) => Some((
                 whole_number("flights' start", start, usize::MAX)?,

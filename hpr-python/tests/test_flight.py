@@ -134,7 +134,7 @@ def first_rocket_descent(site):
         ({"rail_length_m": 0.0}, "the rail length must be a finite number above zero, got 0 m"),
         ({"inclination_deg": 0.0}, "the rail's inclination must be above 0 and at most 90 degrees, got 0 deg"),
         ({"inclination_deg": 95.0}, "at most 90 degrees, got 95 deg"),
-        ({"heading_deg": float("inf")}, "the rail's heading must be a finite number"),
+        ({"heading_deg": float("inf")}, "the rail's heading must be from -360 to 360 degrees, got inf deg"),
         ({"interval_s": 0.0001}, "the recording interval must be at least 0.001 s, got 0.0001 s"),
     ],
 )

@@ -384,6 +384,45 @@ pub fn parts_off_the_rocket(design: &Design) -> Result<Vec<String>> {
         .collect())
 }
 
+/// The parts outside the body (fins, tube fins, lugs, buttons) that reach more than a
+/// millimetre past the body part they stand on, each as a sentence. OpenRocket draws such an
+/// overhang and flies it (a fin root longer than its tube), and so does hpr, as placed; it is
+/// seldom what was meant, so a reader notes it.
+pub fn parts_past_their_body_part(design: &Design) -> Result<Vec<String>> {
+    let layout = Layout::placed(design, Piece::Whole)?;
+    let outside = |kind: &ComponentKind| {
+        matches!(
+            kind,
+            ComponentKind::FinSet(_)
+                | ComponentKind::TubeFinSet(_)
+                | ComponentKind::LaunchLug(_)
+                | ComponentKind::RailButton(_)
+        )
+    };
+    Ok(design
+        .components
+        .iter()
+        .enumerate()
+        .filter(|(i, c)| layout.beside[*i].is_none() && outside(&c.kind))
+        .filter_map(|(i, c)| {
+            let parent = c.parent?;
+            let ((fore_m, aft_m), (p_fore_m, p_aft_m)) = (layout.extents_m[i], layout.extents_m[parent]);
+            let past_m = (p_fore_m - fore_m).max(aft_m - p_aft_m);
+            (past_m > OVERHANG_NOTED_M).then(|| {
+                format!(
+                    "the {} reaches {past_m:.3} m past the {} it stands on: flown as placed, as OpenRocket flies it",
+                    label(c, i),
+                    label(&design.components[parent], parent)
+                )
+            })
+        })
+        .collect())
+}
+
+/// How far a part outside the body may reach past its body part before a reader notes it, m:
+/// past a file's rounding, short of any overhang one would draw.
+const OVERHANG_NOTED_M: f64 = 1e-3;
+
 fn check_wall(name: &str, wall_m: Option<f64>, radius_m: f64) -> Result<()> {
     if let Some(wall) = wall_m {
         if !(wall.is_finite() && wall > 0.0 && wall < radius_m) {

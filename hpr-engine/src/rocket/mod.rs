@@ -52,7 +52,7 @@ pub use component::{
 pub use design::{Design, MountedMotor, RocketOverrides, Unchecked};
 pub use dispersed::DispersedParts;
 pub use hpr_models::normalise_choice;
-pub use layout::parts_off_the_rocket;
+pub use layout::{parts_off_the_rocket, parts_past_their_body_part};
 pub use outline::PlacedMotor;
 pub use shape::{NoseShape, Profile};
 pub use stability::Margin;

@@ -60,3 +60,9 @@ def test_a_released_by_past_the_next_parachute_is_refused_when_added(rocket):
     rocket.add_parachute("drogue", cd_s_m2=1.0, released_by=2)
     with pytest.raises(hpr.HprError, match=r"parachute `spare` \(number 2\) is released by parachute 7, but that must be one added already \(0 to 1 are added\) or the next one to be added \(3\)"):
         rocket.add_parachute("spare", cd_s_m2=1.0, released_by=7)
+
+
+@pytest.mark.parametrize("call", ["Flight", "MonteCarlo"])
+def test_a_heading_past_a_turn_is_refused_as_the_command_line_refuses_it(rocket, site, call):
+    with pytest.raises(hpr.HprError, match=r"the rail's heading must be from -360 to 360 degrees, got 1e308 deg"):
+        getattr(hpr, call)(rocket, site, 1.5, heading_deg=1e308)

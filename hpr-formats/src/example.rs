@@ -120,6 +120,23 @@ pub fn h54(delay_s: Option<f64>) -> Result<Motor> {
     Ok(Motor::new(Arc::new(crate::catalog::find_motor("H54")?), delay_s)?.with_catalog_name("H54"))
 }
 
+/// The bundled H54 with its curve sampled at `count` points (two or more) evenly in time, each on
+/// the catalogue's curve and the last at zero thrust, with the example's delay: a many-point
+/// curve of a known motor, for the tests and benches of how a flight's cost grows with points.
+pub fn h54_resampled(count: usize) -> Result<Motor> {
+    let h54 = crate::catalog::find_motor("H54")?;
+    let mut spec = h54.spec().clone();
+    let burn_s = h54.burn_time_s();
+    spec.points = (0..count)
+        .map(|i| {
+            let time_s = burn_s * i as f64 / (count - 1) as f64;
+            [time_s, if i + 1 == count { 0.0 } else { h54.thrust_n(time_s) }]
+        })
+        .collect();
+    let motor = hpr_models::motor::ThrustCurveMotor::new(spec)?;
+    Motor::new(Arc::new(motor), Some(DELAY_S))
+}
+
 /// The example's site, with its wind.
 pub fn environment() -> Result<Environment> {
     Environment::new(LATITUDE_DEG, LONGITUDE_DEG, ELEVATION_M)?.with_constant_wind(WIND_SPEED_M_S, WIND_FROM_DEG)

@@ -262,9 +262,7 @@ impl PyRocket {
         offset_m: f64,
         name: Option<String>,
     ) -> PyResult<()> {
-        let count = u32::try_from(count)
-            .map_err(|_| HprError::invalid(format!("a fin set needs at least one fin, got {count}")))
-            .py()?;
+        let count = fin_count(count)?;
         let options = FinOptions {
             root_chord_m,
             tip_chord_m,
@@ -317,9 +315,7 @@ impl PyRocket {
         offset_m: f64,
         name: Option<String>,
     ) -> PyResult<()> {
-        let count = u32::try_from(count)
-            .map_err(|_| HprError::invalid(format!("a fin set needs at least one fin, got {count}")))
-            .py()?;
+        let count = fin_count(count)?;
         let options = FinOptions {
             thickness_m,
             material: material.to_owned(),
@@ -785,4 +781,9 @@ fn engine_motor(motor: &PyMotor) -> PyResult<Motor> {
         engine_motor = engine_motor.with_catalog_name(name);
     }
     Ok(engine_motor)
+}
+
+/// A fin set's count as Python gives it (any int), as the builder takes it.
+fn fin_count(count: i64) -> PyResult<u32> {
+    u32::try_from(count).map_err(|_| HprError::invalid(format!("a fin set needs at least one fin, got {count}"))).py()
 }

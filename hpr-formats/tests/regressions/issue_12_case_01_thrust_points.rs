@@ -5,26 +5,13 @@
 //! rows, one per accepted step), not timed; `cargo bench -p hpr-engine --bench thrust_points`
 //! times 1k, 100k and 1M points.
 
-use std::sync::Arc;
-
 use hpr_engine::flight::{Flight, FlightOptions};
-use hpr_engine::motor::Motor;
 use hpr_formats::example;
-use hpr_models::motor::ThrustCurveMotor;
 
 /// The example rocket's flight with its H54's curve sampled at `count` points evenly in time,
 /// each on the catalogue's curve, recorded at every step: its rows.
 fn steps_with_points(count: usize) -> usize {
-    let h54 = hpr_formats::catalog::find_motor("H54").unwrap();
-    let mut spec = h54.spec().clone();
-    let burn_s = h54.burn_time_s();
-    spec.points = (0..count)
-        .map(|i| {
-            let time_s = burn_s * i as f64 / (count - 1) as f64;
-            [time_s, if i + 1 == count { 0.0 } else { h54.thrust_n(time_s) }]
-        })
-        .collect();
-    let motor = Motor::new(Arc::new(ThrustCurveMotor::new(spec).unwrap()), Some(example::DELAY_S)).unwrap();
+    let motor = example::h54_resampled(count).unwrap();
     let mut rocket = example::rocket().unwrap();
     rocket.set_motor(motor).unwrap();
     let options = FlightOptions { interval_s: None, ..example::flight_options() };
